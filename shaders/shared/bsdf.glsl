@@ -1,0 +1,236 @@
+// bsdf.glsl — the Disney principled BSDF: every lobe combined, with eval, pdf and sampling.
+//
+// Structure (Burley 2012; transmission after Burley 2015), in the local frame (+z normal):
+//   f = clearcoat f_coat + (1 - clearcoat F_coat(LoH)) f_base            (both sides above)
+//   f_base = w_d [baseColor mix(Fd_Burley, Fd_SubsurfaceHK, subsurface) + f_sheen]
+//          + w_s [f_GGX(Cspec0) + F_ms f_ms]  + w_t f_dielectric,reflect
+//   f = w_t sqrt(baseColor) f_dielectric,transmit                         (opposite sides)
+//   f = w_t f_dielectric,reflect                                          (both below: inside)
+// with w_d = (1 - metallic)(1 - transmission), w_t = (1 - metallic) transmission, w_s = 1 - w_t,
+// Cspec0 = mix(0.08 specular mix(1, tint, specularTint), baseColor, metallic).
+//
+// Deviations from Burley 2012, and why:
+// - Smith G is height-correlated (Heitz 2014) instead of separable: it is the exact G for GGX.
+// - The clearcoat layer attenuates the base by (1 - clearcoat F_coat(LoH)) as the issue's
+//   layering asks, and the coat has no extra 0.25 factor: with F0 = 0.04 its strength is already
+//   that of a physical ior-1.5 coat.
+// - Energy compensation (Kulla-Conty 2017, energy.glsl) can be added to the GGX base lobe.
+// - Transmission (Burley 2015) uses the exact dielectric Fresnel (TIR) and is tinted by
+//   sqrt(baseColor) per interface crossing, so a ray through an object is tinted by baseColor.
+// - Roughness 0 is GGX with alpha = GGX_ALPHA_MIN, not a delta lobe.
+#ifndef PBR_SHARED_BSDF_GLSL
+#define PBR_SHARED_BSDF_GLSL
+
+#include "energy.glsl"
+#include "fresnel.glsl"
+#include "lobe_dielectric.glsl"
+#include "lobe_diffuse.glsl"
+#include "lobe_sheen.glsl"
+#include "lobe_specular.glsl"
+#include "material.glsl"
+#include "warp.glsl"
+
+// Cosines below this are grazing: the 1 / (NoL NoV) of the microfacet terms would leave float
+// range, and the lobes vanish there anyway (G -> 0).
+const float BSDF_COS_EPSILON = 1e-6f;
+
+// Everything the lobes need, derived once per shading point from a Material
+// (in the getXInfo(info) -> info manner of the glTF Sample Viewer).
+struct BsdfParams {
+    int model;
+    vec3 diffuseColor;  // w_d baseColor
+    vec3 sheenColor;    // w_d sheen mix(1, tint, sheenTint)
+    float perceptualRoughness;
+    float subsurface;
+    vec3 specularF0;  // Cspec0
+    float specularWeight;  // w_s
+    float alphaX;
+    float alphaY;
+    float clearcoat;
+    float clearcoatAlpha;
+    float transmissionWeight;  // w_t
+    vec3 transmissionColor;    // sqrt(baseColor), applied per interface crossing
+    float eta;
+    bool energyCompensation;
+    float msRoughness;  // perceptual roughness of the isotropic GGX used for the E tables
+    float msEavg;
+    vec3 msFresnel;  // F_ms
+};
+
+// Probabilities of choosing each sampling strategy for a given wo; they sum to 1.
+struct LobeProbabilities {
+    float diffuse;  // cosine hemisphere: Burley/subsurface, sheen and the multiple-scatter lobe
+    float specular;  // GGX VNDF
+    float clearcoat;  // GTR1
+    float transmission;  // dielectric reflect/refract
+};
+
+struct BsdfSample {
+    vec3 wi;
+    vec3 f;  // the whole BSDF at (wo, wi), not just the chosen lobe
+    float pdf;  // the combined density, for MIS; 0 means no sample
+};
+
+FN BsdfParams makeBsdfParams(Material material, bool energyCompensation) {
+    BsdfParams p;
+    vec3 baseColor = clamp(material.baseColor, vec3(0.0f), vec3(1.0f));
+    float metallic = saturate(material.metallic);
+    float transmission = saturate(material.transmission);
+    float roughness = saturate(material.roughness);
+    float lum = luminance(baseColor);
+    // Burley 2012: the tint colour is the base hue at unit luminance.
+    vec3 tint = lum > 0.0f ? baseColor / lum : vec3(1.0f);
+    float diffuseWeight = (1.0f - metallic) * (1.0f - transmission);
+
+    p.model = material.model;
+    p.perceptualRoughness = roughness;
+    p.subsurface = saturate(material.subsurface);
+    p.diffuseColor = baseColor * diffuseWeight;
+    p.sheenColor = saturate(material.sheen) * mix(vec3(1.0f), tint, saturate(material.sheenTint)) *
+                   diffuseWeight;
+    // 0.08 specular maps the artist's [0,1] to F0 in [0, 0.08]; 0.5 gives 0.04 (Burley 2012).
+    vec3 dielectricF0 =
+        0.08f * saturate(material.specular) * mix(vec3(1.0f), tint, saturate(material.specularTint));
+    p.specularF0 = mix(dielectricF0, baseColor, metallic);
+    p.transmissionWeight = (1.0f - metallic) * transmission;
+    p.specularWeight = 1.0f - p.transmissionWeight;
+    // Burley 2012 eq. (13)'s aspect; 0.9 keeps the aspect ratio at most 10:1.
+    float aspect = sqrt(1.0f - 0.9f * saturate(material.anisotropic));
+    float alpha = roughness * roughness;
+    p.alphaX = max(GGX_ALPHA_MIN, alpha / aspect);
+    p.alphaY = max(GGX_ALPHA_MIN, alpha * aspect);
+    p.clearcoat = saturate(material.clearcoat);
+    p.clearcoatAlpha = mix(0.1f, 0.001f, saturate(material.clearcoatGloss));
+    p.transmissionColor = sqrt(baseColor);
+    p.eta = max(material.ior, DIELECTRIC_ETA_MIN);
+    p.energyCompensation = energyCompensation;
+    // Anisotropic GGX is compensated with the isotropic table at the geometric-mean alpha.
+    p.msRoughness = sqrt(sqrt(p.alphaX * p.alphaY));
+    p.msEavg = ggxEavg(p.msRoughness);
+    p.msFresnel = energyCompensation ? multipleScatterFresnel(p.specularF0, p.msEavg) : vec3(0.0f);
+    if (material.model == MATERIAL_MODEL_LAMBERT) {
+        p.diffuseColor = baseColor;
+        p.sheenColor = vec3(0.0f);
+        p.specularWeight = 0.0f;
+        p.clearcoat = 0.0f;
+        p.transmissionWeight = 0.0f;
+        p.msFresnel = vec3(0.0f);
+    }
+    return p;
+}
+
+// The reflection part of the BSDF for wo, wi both above the surface.
+FN vec3 evalBsdfReflection(BsdfParams p, vec3 wo, vec3 wi) {
+    float NoV = wo.z;
+    float NoL = wi.z;
+    if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * Fd_Lambert();
+    vec3 m = normalize(wo + wi);
+    float LoH = saturate(dot(wi, m));
+    float diffuseShape = mix(Fd_Burley(NoV, NoL, LoH, p.perceptualRoughness),
+                             Fd_SubsurfaceHK(NoV, NoL, LoH, p.perceptualRoughness), p.subsurface);
+    vec3 base = p.diffuseColor * diffuseShape + evalSheen(p.sheenColor, LoH);
+    vec3 specular = evalSpecularGGX(wo, wi, m, p.specularF0, p.alphaX, p.alphaY);
+    if (p.energyCompensation)
+        specular += p.msFresnel * evalMultipleScatter(NoV, NoL, p.msRoughness, p.msEavg);
+    base += p.specularWeight * specular;
+    if (p.transmissionWeight > 0.0f)
+        base += vec3(p.transmissionWeight * evalDielectric(wo, wi, p.eta, p.alphaX, p.alphaY));
+    if (p.clearcoat <= 0.0f) return base;
+    float coatFresnel = p.clearcoat * F_Schlick(CLEARCOAT_F0, LoH);
+    return vec3(p.clearcoat * evalClearcoat(wo, wi, m, p.clearcoatAlpha)) +
+           (1.0f - coatFresnel) * base;
+}
+
+FN vec3 evalBsdf(BsdfParams p, vec3 wo, vec3 wi) {
+    if (wo.z > BSDF_COS_EPSILON && wi.z > BSDF_COS_EPSILON) return evalBsdfReflection(p, wo, wi);
+    if (p.transmissionWeight <= 0.0f || abs(wo.z) <= BSDF_COS_EPSILON ||
+        abs(wi.z) <= BSDF_COS_EPSILON || (wo.z > 0.0f && wi.z > 0.0f))
+        return vec3(0.0f);
+    float dielectric = p.transmissionWeight * evalDielectric(wo, wi, p.eta, p.alphaX, p.alphaY);
+    return wo.z * wi.z < 0.0f ? p.transmissionColor * dielectric : vec3(dielectric);
+}
+
+FN LobeProbabilities lobeProbabilities(BsdfParams p, vec3 wo) {
+    LobeProbabilities w;
+    w.diffuse = 0.0f;
+    w.specular = 0.0f;
+    w.clearcoat = 0.0f;
+    w.transmission = 0.0f;
+    if (wo.z <= 0.0f) {
+        // Inside the surface only the dielectric scatters.
+        if (p.transmissionWeight > 0.0f) w.transmission = 1.0f;
+        return w;
+    }
+    if (p.model == MATERIAL_MODEL_LAMBERT) {
+        w.diffuse = 1.0f;
+        return w;
+    }
+    float NoV = wo.z;
+    // Estimated albedo of each strategy's lobes; the sheen albedo is below 0.25 (lobe_sheen).
+    float diffuse = luminance(p.diffuseColor) + 0.25f * luminance(p.sheenColor);
+    if (p.energyCompensation)
+        diffuse += p.specularWeight * luminance(p.msFresnel) *
+                   max(1.0f - ggxEss(NoV, p.msRoughness), 0.0f);
+    float specular = p.specularWeight * luminance(F_Schlick(p.specularF0, NoV));
+    float clearcoat = p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV);
+    float transmission = p.transmissionWeight;
+    float total = diffuse + specular + clearcoat + transmission;
+    if (total <= 0.0f) {
+        // A black material: any valid density will do.
+        w.diffuse = 1.0f;
+        return w;
+    }
+    w.diffuse = diffuse / total;
+    w.specular = specular / total;
+    w.clearcoat = clearcoat / total;
+    w.transmission = transmission / total;
+    return w;
+}
+
+// The combined density of sampleBsdf, usable as the BSDF-side density of MIS.
+FN float pdfBsdf(BsdfParams p, vec3 wo, vec3 wi) {
+    LobeProbabilities w = lobeProbabilities(p, wo);
+    float pdf = 0.0f;
+    if (wo.z > 0.0f && wi.z > 0.0f) {
+        pdf += w.diffuse * pdfCosineHemisphere(wi);
+        if (w.specular > 0.0f) pdf += w.specular * pdfSpecularVndf(wo, wi, p.alphaX, p.alphaY);
+        if (w.clearcoat > 0.0f) pdf += w.clearcoat * pdfClearcoat(wo, wi, p.clearcoatAlpha);
+    }
+    if (w.transmission > 0.0f)
+        pdf += w.transmission * pdfDielectric(wo, wi, p.eta, p.alphaX, p.alphaY);
+    return pdf;
+}
+
+// Draws wi for wo: u.x picks the strategy (and is rescaled for the dielectric's own choice),
+// (u.y, u.z) the direction. Returns the whole BSDF value and the combined density.
+FN BsdfSample sampleBsdf(BsdfParams p, vec3 wo, vec3 u) {
+    BsdfSample s;
+    s.wi = vec3(0.0f, 0.0f, 1.0f);
+    s.f = vec3(0.0f);
+    s.pdf = 0.0f;
+    LobeProbabilities w = lobeProbabilities(p, wo);
+    vec2 uDirection = vec2(u.y, u.z);
+    float x = u.x;
+    vec3 wi = vec3(0.0f);
+    if (x < w.diffuse) {
+        wi = sampleCosineHemisphere(uDirection);
+    } else if (x < w.diffuse + w.specular) {
+        wi = reflect(-wo, sampleGgxVndf(wo, uDirection, p.alphaX, p.alphaY));
+    } else if (x < w.diffuse + w.specular + w.clearcoat) {
+        wi = reflect(-wo, sampleGtr1(uDirection, p.clearcoatAlpha));
+    } else if (w.transmission > 0.0f) {
+        float uChoice = saturate((x - w.diffuse - w.specular - w.clearcoat) / w.transmission);
+        wi = sampleDielectric(wo, vec3(uChoice, u.y, u.z), p.eta, p.alphaX, p.alphaY);
+    }
+    if (dot(wi, wi) <= 0.0f) return s;
+    s.wi = wi;
+    s.pdf = pdfBsdf(p, wo, wi);
+    if (!(s.pdf > 0.0f)) {
+        s.pdf = 0.0f;
+        return s;
+    }
+    s.f = evalBsdf(p, wo, wi);
+    return s;
+}
+
+#endif  // PBR_SHARED_BSDF_GLSL

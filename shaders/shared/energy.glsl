@@ -1,0 +1,79 @@
+// energy.glsl — multiple-scattering energy compensation for GGX, Kulla & Conty 2017,
+// "Revisiting Physically Based Shading at Imageworks" (SIGGRAPH course), slides 16-20.
+//
+// Single-scattering GGX with F = 1 reflects only E(mu) < 1 of the light at high roughness; the
+// missing 1 - E(mu) is the light that scatters more than once between microfacets. Kulla-Conty
+// add the reciprocal lobe
+//     f_ms(mu_o, mu_i) = F_ms (1 - E(mu_o)) (1 - E(mu_i)) / (pi (1 - E_avg)),
+//     F_ms = F_avg^2 E_avg / (1 - F_avg (1 - E_avg)),
+// whose albedo is exactly F_ms (1 - E(mu_o)), so that with F = 1 the total is 1.
+// E(mu, roughness) and E_avg(roughness) = 2 integral E(mu) mu dmu come from a table that the host
+// builds from ggxSingleScatterAlbedo (src/core/ms_table.cpp, once, on the CPU) and reads back
+// through the hook it declares before including this file:
+//     vec2 msTableTexel(int ix, int iy);  // x = E(mu_ix, roughness_iy), y = E_avg(roughness_iy)
+// The C++ side reads its array; the GPU side a texture holding the very same numbers.
+#ifndef PBR_SHARED_ENERGY_GLSL
+#define PBR_SHARED_ENERGY_GLSL
+
+#include "fresnel.glsl"
+#include "microfacet.glsl"
+#include "warp.glsl"
+
+// Table resolution over mu = cos(theta_o) and perceptual roughness, texel centres at (i+0.5)/N.
+const int MS_TABLE_SIZE = 32;
+
+// Single-scattering directional albedo of isotropic GGX with F = 1, by VNDF importance sampling
+// over a Hammersley set: with m ~ D_wo, f cos / pdf = G2 / G1(wo) (Heitz 2018 sec. 2).
+FN float ggxSingleScatterAlbedo(float NoV, float alpha, int sampleCount) {
+    vec3 wo = vec3(safeSqrt(1.0f - NoV * NoV), 0.0f, NoV);
+    float g1 = G1_SmithGGX(wo, alpha, alpha);
+    float sum = 0.0f;
+    for (int i = 0; i < sampleCount; ++i) {
+        vec2 u = hammersley(uint(i), uint(sampleCount));
+        vec3 m = sampleGgxVndf(wo, u, alpha, alpha);
+        vec3 wi = reflect(-wo, m);
+        if (wi.z > 0.0f) sum += G2_SmithGGXCorrelated(wo, wi, alpha, alpha) / g1;
+    }
+    return sum / float(sampleCount);
+}
+
+// The texel centre a table coordinate maps to, as (roughness or mu) = (i + 0.5) / N.
+FN float msTableCoordinate(int i) { return (float(i) + 0.5f) / float(MS_TABLE_SIZE); }
+
+// Bilinear lookup with clamp-to-edge, written out so that C++ and GLSL interpolate identically.
+FN vec2 msTableLookup(float mu, float perceptualRoughness) {
+    float last = float(MS_TABLE_SIZE - 1);
+    float fx = clamp(saturate(mu) * float(MS_TABLE_SIZE) - 0.5f, 0.0f, last);
+    float fy = clamp(saturate(perceptualRoughness) * float(MS_TABLE_SIZE) - 0.5f, 0.0f, last);
+    int x0 = int(floor(fx));
+    int y0 = int(floor(fy));
+    int x1 = min(x0 + 1, MS_TABLE_SIZE - 1);
+    int y1 = min(y0 + 1, MS_TABLE_SIZE - 1);
+    float tx = fx - float(x0);
+    float ty = fy - float(y0);
+    vec2 bottom = mix(msTableTexel(x0, y0), msTableTexel(x1, y0), tx);
+    vec2 top = mix(msTableTexel(x0, y1), msTableTexel(x1, y1), tx);
+    return mix(bottom, top, ty);
+}
+
+FN float ggxEss(float mu, float perceptualRoughness) {
+    return msTableLookup(mu, perceptualRoughness).x;
+}
+
+FN float ggxEavg(float perceptualRoughness) { return msTableLookup(0.5f, perceptualRoughness).y; }
+
+// F_ms of Kulla & Conty 2017 slide 20, per colour channel.
+FN vec3 multipleScatterFresnel(vec3 f0, float eavg) {
+    vec3 favg = F_SchlickAverage(f0);
+    return favg * favg * eavg / (vec3(1.0f) - favg * (1.0f - eavg));
+}
+
+// The reciprocal multiple-scattering lobe without its colour F_ms.
+FN float evalMultipleScatter(float NoV, float NoL, float perceptualRoughness, float eavg) {
+    float lossV = max(1.0f - ggxEss(NoV, perceptualRoughness), 0.0f);
+    float lossL = max(1.0f - ggxEss(NoL, perceptualRoughness), 0.0f);
+    // 1 - E_avg -> 0 only where both losses do too (a mirror); the floor keeps 0 / 0 away.
+    return lossV * lossL / (PI * max(1.0f - eavg, 1e-6f));
+}
+
+#endif  // PBR_SHARED_ENERGY_GLSL

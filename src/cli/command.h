@@ -1,0 +1,39 @@
+// command.h — how a subcommand plugs into `pbrview`: one file cmd_<name>.cpp per subcommand,
+// registering itself with PBR_REGISTER_COMMAND. The files are compiled straight into the
+// executable (not a static library), so the registrars always run.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace pbr::cli {
+
+// Adds the subcommand (and its callback) to the application. The callback throws pbr::Error for
+// bad input; main() turns that into a message and its exit code. A callback that wants another
+// exit code than 0 sets it with setExitCode().
+using CommandSetup = std::function<void(CLI::App& app)>;
+
+struct CommandRegistration {
+    std::string name;
+    int order;  // position in --help
+    CommandSetup setup;
+};
+
+std::vector<CommandRegistration>& commandRegistry();
+
+struct CommandRegistrar {
+    CommandRegistrar(std::string name, int order, CommandSetup setup) {
+        commandRegistry().push_back({std::move(name), order, std::move(setup)});
+    }
+};
+
+void setExitCode(int code);
+int exitCode();
+
+}  // namespace pbr::cli
+
+#define PBR_REGISTER_COMMAND(name, order, setup) \
+    static ::pbr::cli::CommandRegistrar pbr_command_registrar_##name(#name, order, setup)

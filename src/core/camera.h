@@ -1,0 +1,41 @@
+// camera.h — the one orbit-camera convention both renderers use.
+//
+// Right-handed world, +Y up. Azimuth 0 and elevation 0 put the eye on +Z looking toward the
+// target (-Z); positive azimuth turns the eye toward +X, positive elevation lifts it toward +Y.
+// Vertical field of view in degrees. Pixel (x, y) has its centre at (x + 0.5, y + 0.5), row 0 at
+// the top of the image.
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace pbr {
+
+struct OrbitCamera {
+    float azimuthDeg = 0.0f;
+    float elevationDeg = 0.0f;
+    float distance = 4.2f;
+    glm::vec3 target{0.0f};
+    float fovYDeg = 30.0f;
+};
+
+// World-space eye position and orthonormal basis (right, up, forward = toward the target).
+struct CameraFrame {
+    glm::vec3 eye;
+    glm::vec3 right;
+    glm::vec3 up;
+    glm::vec3 forward;
+    float tanHalfFovY;
+    float aspect;  // width / height
+};
+
+CameraFrame cameraFrame(const OrbitCamera& camera, int width, int height);
+
+// World-space unit direction of the primary ray through film position (px, py) in pixels, where
+// (x + 0.5, y + 0.5) is the centre of pixel (x, y).
+glm::vec3 primaryRayDirection(const CameraFrame& frame, float px, float py, int width, int height);
+
+// OpenGL matrices for the same camera (right-handed view, clip depth [-1, 1]).
+glm::mat4 viewMatrix(const CameraFrame& frame);
+glm::mat4 projectionMatrix(const CameraFrame& frame, float zNear, float zFar);
+
+}  // namespace pbr

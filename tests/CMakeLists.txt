@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+file(GLOB pbr_test_areas LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
+foreach(area_dir IN LISTS pbr_test_areas)
+    if(IS_DIRECTORY "${area_dir}" AND EXISTS "${area_dir}/CMakeLists.txt")
+        add_subdirectory("${area_dir}")
+    endif()
+endforeach()
