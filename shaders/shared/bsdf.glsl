@@ -11,6 +11,7 @@
 //
 // Deviations from Burley 2012, and why:
 // - Smith G is height-correlated (Heitz 2014) instead of separable: it is the exact G for GGX.
+// - The clearcoat's masking is GTR1's exact Smith G (microfacet.glsl), not GGX's at alpha 0.25.
 // - The clearcoat layer attenuates the base by (1 - clearcoat F_coat(LoH)) as the issue's
 //   layering asks, and the coat has no extra 0.25 factor: with F0 = 0.04 its strength is already
 //   that of a physical ior-1.5 coat.
@@ -125,7 +126,7 @@ FN vec3 evalBsdfReflection(BsdfParams p, vec3 wo, vec3 wi) {
     float NoL = wi.z;
     if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * Fd_Lambert();
     vec3 m = normalize(wo + wi);
-    float LoH = saturate(dot(wi, m));
+    float LoH = halfAngleCosine(wo, wi);
     float diffuseShape = mix(Fd_Burley(NoV, NoL, LoH, p.perceptualRoughness),
                              Fd_SubsurfaceHK(NoV, NoL, LoH, p.perceptualRoughness), p.subsurface);
     vec3 base = p.diffuseColor * diffuseShape + evalSheen(p.sheenColor, LoH);

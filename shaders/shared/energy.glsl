@@ -19,7 +19,9 @@
 #include "microfacet.glsl"
 #include "warp.glsl"
 
-// Table resolution over mu = cos(theta_o) and perceptual roughness, texel centres at (i+0.5)/N.
+// Table resolution over mu = cos(theta_o) (texel centres at mu = (i + 0.5) / N, the midpoint
+// rule's nodes for E_avg) and perceptual roughness (r = j / (N - 1), so that roughness 0 and 1,
+// where presets live, are table rows rather than extrapolations).
 const int MS_TABLE_SIZE = 32;
 
 // Single-scattering directional albedo of isotropic GGX with F = 1, by VNDF importance sampling
@@ -37,14 +39,14 @@ FN float ggxSingleScatterAlbedo(float NoV, float alpha, int sampleCount) {
     return sum / float(sampleCount);
 }
 
-// The texel centre a table coordinate maps to, as (roughness or mu) = (i + 0.5) / N.
-FN float msTableCoordinate(int i) { return (float(i) + 0.5f) / float(MS_TABLE_SIZE); }
+FN float msTableMu(int i) { return (float(i) + 0.5f) / float(MS_TABLE_SIZE); }
+FN float msTableRoughness(int j) { return float(j) / float(MS_TABLE_SIZE - 1); }
 
 // Bilinear lookup with clamp-to-edge, written out so that C++ and GLSL interpolate identically.
 FN vec2 msTableLookup(float mu, float perceptualRoughness) {
     float last = float(MS_TABLE_SIZE - 1);
     float fx = clamp(saturate(mu) * float(MS_TABLE_SIZE) - 0.5f, 0.0f, last);
-    float fy = clamp(saturate(perceptualRoughness) * float(MS_TABLE_SIZE) - 0.5f, 0.0f, last);
+    float fy = saturate(perceptualRoughness) * last;
     int x0 = int(floor(fx));
     int y0 = int(floor(fy));
     int x1 = min(x0 + 1, MS_TABLE_SIZE - 1);

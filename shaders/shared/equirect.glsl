@@ -25,4 +25,13 @@ FN vec3 equirectDirectionFromUv(vec2 uv) {
 // Solid angle per unit uv area at row v: dOmega = 2 pi^2 sin(theta) du dv.
 FN float equirectSolidAngleDensity(float v) { return 2.0f * PI * PI * sin(v * PI); }
 
+// Environment rotation, shared by the rasterizer and the path tracer: a scene's
+// environmentRotation of +angle turns the map by +angle about +Y (right-handed), so a world
+// direction d is looked up at equirectUvFromDirection(rotateY(d, -angle)).
+FN vec3 rotateY(vec3 d, float angleRadians) {
+    float c = cos(angleRadians);
+    float s = sin(angleRadians);
+    return vec3(c * d.x + s * d.z, d.y, c * d.z - s * d.x);
+}
+
 #endif  // PBR_SHARED_EQUIRECT_GLSL

@@ -30,10 +30,14 @@ FN float evalDielectric(vec3 wo, vec3 wi, float eta, float alphaX, float alphaY)
     vec3 m = dielectricHalfVector(wo, wi, eta);
     // Back-facing microfacets do not contribute (Walter eq. 17's chi+ factors).
     if (m.z <= 0.0f || dot(m, wi) * wi.z < 0.0f || dot(m, wo) * wo.z < 0.0f) return 0.0f;
-    float F = F_Dielectric(dot(wo, m), eta);
     float D = D_GGX_Aniso(m, alphaX, alphaY);
     float G = G2_SmithGGXCorrelated(wo, wi, alphaX, alphaY);
-    if (wo.z * wi.z > 0.0f) return D * G * F / abs(4.0f * wo.z * wi.z);
+    if (wo.z * wi.z > 0.0f) {
+        // Reflection: the symmetric half-angle cosine keeps this lobe exactly reciprocal.
+        float cosOM = wo.z > 0.0f ? halfAngleCosine(wo, wi) : -halfAngleCosine(wo, wi);
+        return D * G * F_Dielectric(cosOM, eta) / abs(4.0f * wo.z * wi.z);
+    }
+    float F = F_Dielectric(dot(wo, m), eta);
     float etaPrime = wo.z > 0.0f ? eta : 1.0f / eta;
     // Walter eq. (21): |wi.m||wo.m| / (|wi.n||wo.n|) * (1 - F) D G / (wi.m + wo.m / eta')^2.
     float denom = sqr(dot(wi, m) + dot(wo, m) / etaPrime) * wi.z * wo.z;

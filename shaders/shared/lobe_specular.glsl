@@ -13,7 +13,7 @@
 FN vec3 evalSpecularGGX(vec3 wo, vec3 wi, vec3 m, vec3 f0, float alphaX, float alphaY) {
     float D = D_GGX_Aniso(m, alphaX, alphaY);
     float V = V_SmithGGXCorrelated(wo, wi, alphaX, alphaY);
-    return F_Schlick(f0, dot(wi, m)) * (D * V);
+    return F_Schlick(f0, halfAngleCosine(wo, wi)) * (D * V);
 }
 
 // Density of wi when m is drawn with sampleGgxVndf and reflected: G1(wo) D(m) / (4 wo.z).
@@ -30,17 +30,16 @@ FN float pdfSpecularNdf(vec3 wo, vec3 wi, float alphaX, float alphaY) {
     return pdfGgxNdfNormal(m, alphaX, alphaY) * reflectionJacobian(wo, m);
 }
 
-// Burley 2012 appendix: the coat's masking uses Smith GGX with a fixed alpha of 0.25.
-const float CLEARCOAT_G_ALPHA = 0.25f;
 // A coat of index 1.5: F0 = ((1.5 - 1) / (1.5 + 1))^2 = 0.04.
 const float CLEARCOAT_F0 = 0.04f;
 
 // Clearcoat, Burley 2012 sec. 5.6: D_GTR1 with alpha = mix(0.1, 0.001, clearcoatGloss),
-// Schlick F with F0 = 0.04, Smith G with alpha 0.25 (height-correlated here, as for the base).
+// Schlick F with F0 = 0.04; masking is GTR1's own height-correlated Smith G (microfacet.glsl)
+// rather than Burley's GGX G at alpha 0.25, which is not energy conserving.
 FN float evalClearcoat(vec3 wo, vec3 wi, vec3 m, float alpha) {
     float D = D_GTR1(m.z, alpha);
-    float V = V_SmithGGXCorrelated(wo, wi, CLEARCOAT_G_ALPHA, CLEARCOAT_G_ALPHA);
-    return D * V * F_Schlick(CLEARCOAT_F0, dot(wi, m));
+    float V = V_SmithGTR1Correlated(wo, wi, alpha);
+    return D * V * F_Schlick(CLEARCOAT_F0, halfAngleCosine(wo, wi));
 }
 
 FN float pdfClearcoat(vec3 wo, vec3 wi, float alpha) {

@@ -70,4 +70,37 @@ FN float D_GTR1(float NoH, float alpha) {
     return (a2 - 1.0f) / (PI * log(a2) * t);
 }
 
+// Smith Lambda of the GTR1 (Berry) distribution, derived here from Heitz 2014 eq. (72),
+// Lambda(mu) = (1/mu) integral_mu^inf (q - mu) P2(q) dq with mu = cot(theta), for the GTR1 slope
+// marginal P2(q) = (pi c / (1 - a^2)) (1/sqrt(q^2 + a^2) - 1/sqrt(q^2 + 1)), c the D_GTR1 constant:
+//   Lambda = [sqrt(mu^2+1) - sqrt(mu^2+a^2) + mu ln((mu + sqrt(mu^2+a^2)) / (mu + sqrt(mu^2+1)))]
+//            / (mu ln(1/a^2)).
+// Burley 2012 paired GTR1 with GGX's G at alpha 0.25 instead; that pairing is not the masking of
+// GTR1 and reflects up to 1.5x the incident energy at grazing view (tests/bsdf/energy_test.cpp).
+// The first difference is written as (1 - a^2) / (A + B) to avoid cancellation near normal
+// incidence. Valid for 0 < alpha < 1 (clearcoat alpha is in [0.001, 0.1]).
+FN float Lambda_GTR1(vec3 w, float alpha) {
+    float cosTheta = abs(w.z);
+    if (cosTheta >= 1.0f) return 0.0f;
+    // cot(theta) floored at 1e-7 so the grazing limit (Lambda -> inf, G -> 0) stays finite.
+    float mu = max(cosTheta / safeSqrt(1.0f - cosTheta * cosTheta), 1e-7f);
+    float a2 = alpha * alpha;
+    float a = sqrt(mu * mu + a2);
+    float b = sqrt(mu * mu + 1.0f);
+    float numerator = (1.0f - a2) / (a + b) + mu * log((mu + a) / (mu + b));
+    return max(numerator, 0.0f) / (mu * log(1.0f / a2));
+}
+
+// Height-correlated G2 of GTR1 divided by 4 NoV NoL, the clearcoat's visibility term.
+FN float V_SmithGTR1Correlated(vec3 wo, vec3 wi, float alpha) {
+    float denom = 4.0f * abs(wo.z) * abs(wi.z) *
+                  (1.0f + Lambda_GTR1(wo, alpha) + Lambda_GTR1(wi, alpha));
+    return denom > 0.0f ? 1.0f / denom : 0.0f;
+}
+
+// cos of the angle between wo (or wi) and their half vector, from the half-angle identity
+// cos(theta_d) = sqrt((1 + wo.wi) / 2): exactly symmetric in float, unlike dot(wi, m), so that
+// every lobe that depends on LoH is reciprocal to the last bit.
+FN float halfAngleCosine(vec3 wo, vec3 wi) { return safeSqrt(0.5f + 0.5f * dot(wo, wi)); }
+
 #endif  // PBR_SHARED_MICROFACET_GLSL

@@ -7,10 +7,10 @@
 
 namespace pbr {
 
-// Samples per texel of the single-scattering albedo estimate. VNDF sampling makes the integrand
-// G2/G1 smooth and bounded by 1; at 512 Hammersley points the estimate changes by < 2e-4 against
-// 8192 points (tests/bsdf/energy_test.cpp measures it).
-constexpr int kMsTableSamples = 512;
+// Samples per texel of the single-scattering albedo estimate (Hammersley points, VNDF-sampled
+// integrand G2/G1 in [0, 1]). The table is computed at build time (ms_table_generator), so the
+// count costs nothing at run time; tests/bsdf/energy_test.cpp measures its convergence.
+constexpr int kMsTableSamples = 16384;
 
 // Row-major MS_TABLE_SIZE^2 texels: .x = E(mu_i, roughness_j), .y = E_avg(roughness_j).
 struct MsTable {
@@ -20,7 +20,7 @@ struct MsTable {
 // Builds the table from the shared integrand (deterministic: Hammersley points).
 MsTable buildMsTable(int samplesPerTexel);
 
-// The process-wide table the shared BSDF reads, built on first use (thread-safe).
+// The process-wide table the shared BSDF reads: the build-time numbers (ms_table_data.inc).
 const MsTable& msTable();
 
 }  // namespace pbr

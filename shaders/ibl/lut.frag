@@ -1,0 +1,25 @@
+// lut.frag — the split-sum lookup tables, one texel per fragment (shared integrands in
+// lut_integrands.glsl; the CPU computes the same in src/ibl/lut_cpu.cpp):
+//   attachment 0 (dfg):  R = DFG scale A, G = DFG bias B, B = Burley diffuse albedo,
+//                        A = subsurface (HK) albedo; x = NoV, y = perceptual roughness.
+//   attachment 1 (coat): R = sheen albedo (x = NoV), G = clearcoat albedo (x = NoV,
+//                        y = clearcoatGloss), B = 0, A = 1.
+#include "../shared/bridge.glsl"
+// energy.glsl's host hook (the LUT integrands never read the table; the hook must exist).
+uniform sampler2D uMsTable;
+vec2 msTableTexel(int ix, int iy) { return texelFetch(uMsTable, ivec2(ix, iy), 0).xy; }
+#include "lut_integrands.glsl"
+
+uniform float uSize;
+uniform int uSampleCount;
+
+layout(location = 0) out vec4 outDfg;
+layout(location = 1) out vec4 outCoat;
+
+void main() {
+    vec2 xy = gl_FragCoord.xy / uSize;
+    vec2 dfg = integrateDfg(xy.x, xy.y, uSampleCount);
+    vec3 diffuse = integrateDiffuseAlbedos(xy.x, xy.y, uSampleCount);
+    outDfg = vec4(dfg, diffuse.x, diffuse.y);
+    outCoat = vec4(diffuse.z, integrateClearcoatAlbedo(xy.x, xy.y, uSampleCount), 0.0f, 1.0f);
+}

@@ -1,0 +1,91 @@
+// ibl_shading.glsl — split-sum image-based shading of the shared Disney BSDF (GPU only: it reads
+// the precomputed maps). The BsdfParams come from the shared makeBsdfParams, so the weights,
+// F0, alphas and F_ms are the path tracer's; each lobe's integral against the environment is
+// then approximated as (prefiltered or irradiance lookup) x (directional albedo from the LUTs):
+// [1] Karis 2013, "Real Shading in Unreal Engine 4": split sum, DFG scale/bias.
+// [2] Kulla & Conty 2017: multiple scattering, albedo F_ms (1 - E(NoV)), near-diffuse angular shape.
+// [3] McAuley 2019 / Filament: the bent reflection vector for anisotropic GGX.
+// [4] Filament "solid sphere" refraction model for the transmitted lookup.
+// Includers define msTableTexel and include shared/bsdf.glsl first.
+#ifndef PBR_RASTER_IBL_SHADING_GLSL
+#define PBR_RASTER_IBL_SHADING_GLSL
+
+uniform samplerCube uPrefiltered;
+uniform samplerCube uIrradiance;  // E(n) / pi
+uniform sampler2D uDfgLut;        // A, B, Burley albedo, HK albedo over (NoV, roughness)
+uniform sampler2D uCoatLut;       // sheen albedo (NoV), clearcoat albedo (NoV, gloss)
+uniform float uPrefilteredMaxLod;
+uniform float uEnvRotation;  // radians about +Y (shared rotateY)
+
+// Rotated environment lookups: the maps are built unrotated, the rotation is per frame.
+vec3 envDirection(vec3 d) { return rotateY(d, -uEnvRotation); }
+vec3 prefilteredRadiance(vec3 d, float perceptualRoughness) {
+    return textureLod(uPrefiltered, envDirection(d), perceptualRoughness * uPrefilteredMaxLod).rgb;
+}
+vec3 diffuseIrradiance(vec3 n) { return textureLod(uIrradiance, envDirection(n), 0.0f).rgb; }
+
+// F0 of the transmissive dielectric's reflection, from its index (Schlick's F0 for the exact
+// Fresnel of lobe_dielectric; the split sum needs a Schlick form).
+float dielectricF0(float eta) { return sqr((eta - 1.0f) / (eta + 1.0f)); }
+
+// N, T, B: world-space shading frame (T along alphaX); V: unit direction toward the eye;
+// clearcoatGloss: the material's, the coat LUT's y axis.
+vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss) {
+    float NoV = clamp(dot(N, V), 1e-4f, 1.0f);
+    vec3 irradiance = diffuseIrradiance(N);
+    if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * irradiance;
+
+    // Anisotropic GGX: the isotropic geometric-mean roughness (as energy.glsl uses) and a
+    // reflection vector bent toward the stretched direction [3].
+    float roughness = p.msRoughness;
+    vec3 R = reflect(-V, N);
+    float anisotropy = (p.alphaX - p.alphaY) / (p.alphaX + p.alphaY);
+    if (anisotropy > 0.0f) {
+        // alphaX > alphaY: rougher along T, so the reflection smears along T; as Filament does
+        // for its positive anisotropy (at > ab), bend the normal using the bitangent.
+        vec3 anisotropicTangent = cross(B, V);
+        vec3 anisotropicNormal = cross(anisotropicTangent, B);
+        float bend = anisotropy * saturate(5.0f * roughness);
+        R = reflect(-V, normalize(mix(N, anisotropicNormal, bend)));
+    }
+
+    vec4 dfg = texture(uDfgLut, vec2(NoV, roughness));
+    vec4 coatLut = texture(uCoatLut, vec2(NoV, 0.5f));
+
+    // Diffuse: Burley / HK directional albedo x irradiance; sheen likewise.
+    vec4 dfgDiffuse = texture(uDfgLut, vec2(NoV, p.perceptualRoughness));
+    float diffuseAlbedo = mix(dfgDiffuse.z, dfgDiffuse.w, p.subsurface);
+    vec3 base = (p.diffuseColor * diffuseAlbedo + p.sheenColor * coatLut.x) * irradiance;
+
+    // GGX specular [1] and its multiple-scattering lobe [2].
+    vec3 specular = prefilteredRadiance(R, roughness) * (p.specularF0 * dfg.x + dfg.y);
+    if (p.energyCompensation)
+        specular += p.msFresnel * max(1.0f - ggxEss(NoV, p.msRoughness), 0.0f) * irradiance;
+    base += p.specularWeight * specular;
+
+    // Transmission: reflection with the dielectric's F0, and the refracted lookup through a
+    // solid sphere model [4]. Misses: internal reflections and TIR paths, the real exit
+    // geometry of non-spherical models, thickness-dependent blur, and anything behind the model
+    // other than the environment.
+    if (p.transmissionWeight > 0.0f) {
+        float reflectance = dielectricF0(p.eta) * dfg.x + dfg.y;
+        vec3 r = refract(-V, N, 1.0f / p.eta);
+        float NoR = dot(N, r);
+        vec3 exitNormal = normalize(NoR * r - 0.5f * N);
+        vec3 t = refract(r, exitNormal, p.eta);
+        if (dot(t, t) <= 0.0f) t = r;  // total internal reflection at the modelled exit
+        vec3 transmitted = p.transmissionColor * p.transmissionColor *
+                           prefilteredRadiance(t, roughness) * (1.0f - reflectance);
+        base += p.transmissionWeight * (prefilteredRadiance(R, roughness) * reflectance + transmitted);
+    }
+
+    if (p.clearcoat <= 0.0f) return base;
+    // Clearcoat: a second lookup with the coat's GGX-equivalent roughness sqrt(alpha), its
+    // albedo from the LUT, and the base attenuated by 1 - clearcoat F_coat(NoV).
+    vec2 coatAlbedo = texture(uCoatLut, vec2(NoV, saturate(clearcoatGloss))).xy;
+    vec3 Rc = reflect(-V, N);
+    vec3 coat = p.clearcoat * coatAlbedo.y * prefilteredRadiance(Rc, sqrt(p.clearcoatAlpha));
+    return coat + (1.0f - p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV)) * base;
+}
+
+#endif  // PBR_RASTER_IBL_SHADING_GLSL

@@ -1,0 +1,40 @@
+// luts.h — the split-sum lookup tables (DFG scale/bias, diffuse/subsurface/sheen albedos,
+// clearcoat albedo) on the GPU (lut.frag) and on the CPU from the same shared integrands
+// (shaders/ibl/lut_integrands.glsl). Layout: see lut.frag; row j = (j + 0.5) / size in
+// perceptual roughness (clearcoatGloss for the coat channel), column i = (i + 0.5) / size in NoV.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "gl/gl_objects.h"
+
+namespace pbr::ibl {
+
+struct LutSettings {
+    // 32 x 32 texels at 256 Hammersley points: against 128 x 128 at 4096 points the DFG scale+bias
+    // differs by < 2e-3 after bilinear lookup (tests/raster/lut_test.cpp measures it).
+    int size = 32;
+    int samples = 256;
+};
+
+struct CpuLuts {
+    int size = 0;
+    std::vector<glm::vec4> dfg;   // size * size, row-major from row 0 (roughness 0)
+    std::vector<glm::vec4> coat;  // same layout
+};
+
+// Both computed from the same shared integrands; they agree to float rounding.
+CpuLuts computeLutsCpu(const LutSettings& settings);
+
+struct GpuLuts {
+    int size = 0;
+    gl::Texture dfg;   // RGBA32F, linear filtering, clamp to edge
+    gl::Texture coat;  // RGBA32F, linear filtering, clamp to edge
+};
+
+// Needs a current context; `msTable` is the texture of ms_texture.h (energy.glsl's hook).
+GpuLuts computeLutsGpu(const LutSettings& settings, GLuint msTable);
+
+}  // namespace pbr::ibl

@@ -1,0 +1,80 @@
+// png_io.cpp — 8/16-bit PNG through stb_image / stb_image_write. Colour goes through the shared
+// transfer functions (shaders/shared/color.glsl, tonemap.glsl): no second copy of them here.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include "core/shading.h"
+#include "image/io_detail.h"
+
+namespace pbr::detail {
+
+namespace fs = std::filesystem;
+
+Image decodePng(const fs::path& path, const std::vector<unsigned char>& bytes) {
+    const auto* data = bytes.data();
+    const int length = static_cast<int>(bytes.size());
+    int width = 0, height = 0, channels = 0;
+    if (!stbi_info_from_memory(data, length, &width, &height, &channels)) {
+        throw Error(quoted(path) + ": corrupt PNG (" + stbi_failure_reason() + ")");
+    }
+    checkImageSize(path, width, height);
+
+    const bool sixteenBit = stbi_is_16_bit_from_memory(data, length) != 0;
+    const float maxCode = sixteenBit ? 65535.0f : 255.0f;
+    std::unique_ptr<void, void (*)(void*)> decoded(nullptr, stbi_image_free);
+    if (sixteenBit) {
+        decoded.reset(stbi_load_16_from_memory(data, length, &width, &height, &channels, 4));
+    } else {
+        decoded.reset(stbi_load_from_memory(data, length, &width, &height, &channels, 4));
+    }
+    if (!decoded) throw Error(quoted(path) + ": corrupt PNG (" + stbi_failure_reason() + ")");
+
+    // 8-bit: 256 codes, so decode each once through the shared srgbDecode.
+    float table[256];
+    for (int code = 0; code < 256; ++code) {
+        table[code] = shading::srgbDecode(static_cast<float>(code) / 255.0f);
+    }
+    Image image(width, height);
+    const size_t count = image.pixels.size();
+    for (size_t i = 0; i < count; ++i) {
+        glm::vec4& px = image.pixels[i];
+        if (sixteenBit) {
+            const auto* s = static_cast<const uint16_t*>(decoded.get()) + 4 * i;
+            px = glm::vec4(shading::srgbDecode(s[0] / maxCode), shading::srgbDecode(s[1] / maxCode),
+                           shading::srgbDecode(s[2] / maxCode), s[3] / maxCode);
+        } else {
+            const auto* s = static_cast<const unsigned char*>(decoded.get()) + 4 * i;
+            // Alpha is coverage, stored linearly (PNG spec 12.4: alpha is never gamma-encoded).
+            px = glm::vec4(table[s[0]], table[s[1]], table[s[2]], s[3] / maxCode);
+        }
+    }
+    return image;
+}
+
+void writePngFile(const Image& image, const fs::path& path, float exposureEv, int tonemap) {
+    std::vector<unsigned char> rgba(image.pixels.size() * 4);
+    auto quantize = [](float v) {
+        // Round to nearest 8-bit code; NaN maps to 0 (std::clamp would pass it through).
+        float c = std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, 1.0f);
+        return static_cast<unsigned char>(std::lround(c * 255.0f));
+    };
+    for (size_t i = 0; i < image.pixels.size(); ++i) {
+        const glm::vec4& px = image.pixels[i];
+        glm::vec3 display =
+            shading::displayEncode(glm::vec3(px.x, px.y, px.z), exposureEv, tonemap);
+        rgba[4 * i + 0] = quantize(display.x);
+        rgba[4 * i + 1] = quantize(display.y);
+        rgba[4 * i + 2] = quantize(display.z);
+        rgba[4 * i + 3] = quantize(px.w);
+    }
+    if (!stbi_write_png(path.c_str(), image.width, image.height, 4, rgba.data(),
+                        image.width * 4)) {
+        throw Error("stb_image_write could not write the PNG data");
+    }
+}
+
+}  // namespace pbr::detail

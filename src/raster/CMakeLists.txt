@@ -1,0 +1,4 @@
+# pbr_raster: the forward renderer (shaders/raster/) and the one-shot headless render call.
+add_library(pbr_raster STATIC renderer.cpp)
+target_include_directories(pbr_raster PUBLIC "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(pbr_raster PUBLIC pbr_ibl pbr_gl pbr_image pbr_core)

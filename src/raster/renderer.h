@@ -1,0 +1,79 @@
+// renderer.h — the forward rasterizer: a pbr::Scene (material, camera, view, background,
+// environment rotation) shaded with split-sum IBL into linear radiance + coverage.
+//
+// Costs are split by how often they change: the constructor compiles the programs and builds
+// the environment-independent LUTs; setEnvironment() runs the IBL precompute (once per map);
+// setModel() uploads a mesh; draw()/render() are per frame and recompute nothing (a material or
+// camera slider only changes uniforms).
+#pragma once
+
+#include <memory>
+
+#include "core/mesh.h"
+#include "core/scene.h"
+#include "gl/context.h"
+#include "gl/gl_objects.h"
+#include "gl/program.h"
+#include "ibl/environment_maps.h"
+#include "ibl/luts.h"
+#include "image/image.h"
+
+namespace pbr::raster {
+
+struct RenderSettings {
+    // Samples per pixel of the multisampled target (clamped to GL_MAX_SAMPLES; llvmpipe has 4).
+    int msaaSamples = 4;
+    // Renders at supersample x the size and box-filters down, so that edges and coverage get
+    // msaaSamples * supersample^2 samples, like the path tracer's box-filtered primary rays.
+    int supersample = 1;
+};
+
+class Renderer {
+public:
+    // Needs a current OpenGL 4.5 context (gl::Context::makeCurrent) for its whole life.
+    explicit Renderer(const ibl::LutSettings& lutSettings = {});
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // The IBL precompute for an equirectangular map (pbr::loadEnvironment).
+    void setEnvironment(const Image& equirect, const ibl::IblSettings& settings = {});
+    void setModel(const Mesh& mesh);
+    bool ready() const { return hasEnvironment_ && indexCount_ > 0; }
+
+    // Draws background and model into the framebuffer bound to GL_DRAW_FRAMEBUFFER (the GUI's
+    // window, or an FBO) over the viewport (0, 0, width, height). Linear radiance out, alpha =
+    // coverage; the caller's framebuffer decides about MSAA and tone mapping.
+    void draw(const Scene& scene, int width, int height) const;
+
+    // Renders scene.view.width x height into an internal float target and reads it back: linear
+    // Rec.709 radiance, alpha = coverage, row 0 at the top. Throws pbr::Error if not ready().
+    Image render(const Scene& scene, const RenderSettings& settings = {});
+
+    const ibl::EnvironmentMaps& environment() const { return environment_; }
+    const ibl::GpuLuts& luts() const { return luts_; }
+    GLuint msTableTexture() const { return msTable_.id(); }
+
+private:
+    gl::Program shading_, background_;
+    gl::Texture msTable_;
+    ibl::GpuLuts luts_;
+    std::unique_ptr<ibl::IblBaker> baker_;
+    ibl::EnvironmentMaps environment_;
+    bool hasEnvironment_ = false;
+    gl::VertexArray meshVao_, emptyVao_;
+    gl::Buffer positions_, normals_, uvs_, tangents_, indices_;
+    GLsizei indexCount_ = 0;
+    glm::vec3 boundsCenter_{0.0f};
+    float boundsRadius_ = 1.0f;
+    // The offscreen targets of render(), kept while the size stays.
+    struct Target;
+    std::unique_ptr<Target> target_;
+};
+
+// One shot: a headless context of `backend`, the scene's model and environment loaded
+// (pbr::loadModel, pbr::loadEnvironment), one render. Throws pbr::Error on bad input.
+Image renderRaster(const Scene& scene, gl::Backend backend = gl::Backend::OSMesa,
+                   const RenderSettings& settings = {});
+
+}  // namespace pbr::raster

@@ -1,0 +1,17 @@
+# pbr_trace: the reference path tracer (CPU, Embree 3 for meshes), shading with the shared BSDF.
+find_package(embree 3 REQUIRED)
+add_library(pbr_trace STATIC
+    environment_map.cpp
+    mesh_geometry.cpp
+    progress.cpp
+    sphere_geometry.cpp
+    tracer.cpp)
+# Loading a Scene's environment and model by name needs the image module and core's mesh loader;
+# until both exist the tracer builds without ProgressiveTracer::reset(Scene) / renderTrace.
+if(EXISTS "${PROJECT_SOURCE_DIR}/src/image/CMakeLists.txt" AND
+   EXISTS "${PROJECT_SOURCE_DIR}/src/core/mesh.cpp")
+    target_sources(pbr_trace PRIVATE scene_load.cpp)
+    target_link_libraries(pbr_trace PUBLIC pbr_image)
+endif()
+target_link_libraries(pbr_trace PUBLIC pbr_core embree Threads::Threads)
+target_compile_options(pbr_trace PRIVATE ${PBR_SHARED_WARNINGS})

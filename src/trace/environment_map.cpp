@@ -1,0 +1,142 @@
+#include "trace/environment_map.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/shading.h"
+
+namespace pbr::trace {
+
+namespace {
+
+// Weights of texels c-1, c, c+1 in the mean of the 1D linear interpolant over [c-1/2, c+1/2]:
+// the integral of the hat functions over the texel, 1/8, 3/4, 1/8.
+constexpr float kSideWeight = 0.125f;
+constexpr float kCentreWeight = 0.75f;
+
+}  // namespace
+
+EnvironmentMap::EnvironmentMap(const Image& equirect)
+    : width_(equirect.width), height_(equirect.height) {
+    if (width_ < 1 || height_ < 1 || equirect.pixels.size() != size_t(width_) * size_t(height_))
+        throw Error("environment: the image is empty");
+    const size_t n = size_t(width_) * size_t(height_);
+    texels_.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        glm::vec3 c(equirect.pixels[i]);
+        for (int k = 0; k < 3; ++k) c[k] = std::isfinite(c[k]) && c[k] > 0.0f ? c[k] : 0.0f;
+        texels_[i] = c;
+    }
+    std::vector<float> lum(n);
+    for (size_t i = 0; i < n; ++i) lum[i] = shading::luminance(texels_[i]);
+    // Separable (1/8, 3/4, 1/8) filter: along u with wraparound, then along v with clamping,
+    // exactly the addressing of lookupUv.
+    std::vector<float> rowFiltered(n);
+    for (int y = 0; y < height_; ++y) {
+        const float* row = &lum[size_t(y) * size_t(width_)];
+        for (int x = 0; x < width_; ++x) {
+            int xl = x == 0 ? width_ - 1 : x - 1;
+            int xr = x == width_ - 1 ? 0 : x + 1;
+            rowFiltered[size_t(y) * size_t(width_) + size_t(x)] =
+                kSideWeight * (row[xl] + row[xr]) + kCentreWeight * row[x];
+        }
+    }
+    std::vector<double> weight(n);
+    double total = 0.0;
+    for (int y = 0; y < height_; ++y) {
+        int yu = y == 0 ? 0 : y - 1;
+        int yd = y == height_ - 1 ? y : y + 1;
+        float sinTheta = std::sin((float(y) + 0.5f) / float(height_) * shading::PI);
+        for (int x = 0; x < width_; ++x) {
+            auto at = [&](int yy) { return rowFiltered[size_t(yy) * size_t(width_) + size_t(x)]; };
+            double w = double(kSideWeight * (at(yu) + at(yd)) + kCentreWeight * at(y)) * double(sinTheta);
+            weight[size_t(y) * size_t(width_) + size_t(x)] = w;
+            total += w;
+        }
+    }
+    pdfUv_.assign(n, 0.0f);
+    aliasProbability_.assign(n, 1.0f);
+    alias_.resize(n);
+    for (size_t i = 0; i < n; ++i) alias_[i] = uint32_t(i);
+    if (!(total > 0.0)) return;  // a black map: sample() reports pdf 0, pdf() returns 0
+    // The texel's probability is w / total; per unit uv area it is that times W H.
+    for (size_t i = 0; i < n; ++i) pdfUv_[i] = float(weight[i] / total * double(n));
+    // Vose's alias table: scaled probabilities n p_i, split into small (< 1) and large.
+    std::vector<double> scaled(n);
+    std::vector<uint32_t> small, large;
+    for (size_t i = 0; i < n; ++i) {
+        scaled[i] = weight[i] / total * double(n);
+        (scaled[i] < 1.0 ? small : large).push_back(uint32_t(i));
+    }
+    while (!small.empty() && !large.empty()) {
+        uint32_t s = small.back();
+        small.pop_back();
+        uint32_t l = large.back();
+        aliasProbability_[s] = float(scaled[s]);
+        alias_[s] = l;
+        scaled[l] = (scaled[l] + scaled[s]) - 1.0;
+        if (scaled[l] < 1.0) {
+            large.pop_back();
+            small.push_back(l);
+        }
+    }
+    // Left-overs are 1 up to rounding.
+    for (uint32_t i : large) aliasProbability_[i] = 1.0f;
+    for (uint32_t i : small) aliasProbability_[i] = 1.0f;
+}
+
+glm::vec3 EnvironmentMap::lookupUv(glm::vec2 uv) const {
+    float fx = uv.x * float(width_) - 0.5f;
+    float fy = uv.y * float(height_) - 0.5f;
+    float x0f = std::floor(fx);
+    float tx = fx - x0f;
+    // Wrap in u (any number of periods), clamp in v.
+    int x0 = int(x0f) % width_;
+    if (x0 < 0) x0 += width_;
+    int x1 = x0 + 1 == width_ ? 0 : x0 + 1;
+    fy = glm::clamp(fy, 0.0f, float(height_ - 1));
+    int y0 = int(fy);
+    int y1 = glm::min(y0 + 1, height_ - 1);
+    float ty = fy - float(y0);
+    const glm::vec3* r0 = &texels_[size_t(y0) * size_t(width_)];
+    const glm::vec3* r1 = &texels_[size_t(y1) * size_t(width_)];
+    glm::vec3 top = r0[x0] + tx * (r0[x1] - r0[x0]);
+    glm::vec3 bottom = r1[x0] + tx * (r1[x1] - r1[x0]);
+    return top + ty * (bottom - top);
+}
+
+glm::vec3 EnvironmentMap::lookup(glm::vec3 direction) const {
+    return lookupUv(shading::equirectUvFromDirection(direction));
+}
+
+EnvironmentSample EnvironmentMap::sample(uint32_t bits, float uAlias, float uX, float uY) const {
+    EnvironmentSample s;
+    const uint32_t n = uint32_t(texels_.size());
+    uint32_t i = uint32_t((uint64_t(bits) * n) >> 32);
+    if (uAlias >= aliasProbability_[i]) i = alias_[i];
+    float pdfUv = pdfUv_[i];
+    int x = int(i % uint32_t(width_));
+    int y = int(i / uint32_t(width_));
+    glm::vec2 uv((float(x) + uX) / float(width_), (float(y) + uY) / float(height_));
+    float jacobian = shading::equirectSolidAngleDensity(uv.y);
+    s.direction = shading::equirectDirectionFromUv(uv);
+    if (!(pdfUv > 0.0f) || !(jacobian > 0.0f)) {
+        s.radiance = glm::vec3(0.0f);
+        s.pdf = 0.0f;
+        return s;
+    }
+    s.pdf = pdfUv / jacobian;
+    s.radiance = lookupUv(uv);
+    return s;
+}
+
+float EnvironmentMap::pdf(glm::vec3 direction) const {
+    glm::vec2 uv = shading::equirectUvFromDirection(direction);
+    int x = glm::clamp(int(uv.x * float(width_)), 0, width_ - 1);
+    int y = glm::clamp(int(uv.y * float(height_)), 0, height_ - 1);
+    float jacobian = shading::equirectSolidAngleDensity(uv.y);
+    if (!(jacobian > 0.0f)) return 0.0f;
+    return pdfUv_[size_t(y) * size_t(width_) + size_t(x)] / jacobian;
+}
+
+}  // namespace pbr::trace

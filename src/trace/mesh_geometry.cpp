@@ -1,0 +1,141 @@
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <embree3/rtcore.h>
+
+#include "core/error.h"
+#include "core/shading.h"
+#include "trace/geometry.h"
+
+namespace pbr::trace {
+
+struct MeshGeometry::Impl {
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
+};
+
+MeshGeometry::MeshGeometry(const Mesh& mesh) : impl_(std::make_unique<Impl>()), mesh_(mesh) {
+    const size_t vertexCount = mesh_.positions.size();
+    const size_t triangleCount = mesh_.indices.size() / 3;
+    if (vertexCount == 0 || triangleCount == 0 || mesh_.indices.size() % 3 != 0)
+        throw Error("mesh: no triangles to trace");
+    if (mesh_.normals.size() != vertexCount) throw Error("mesh: normals missing");
+    for (uint32_t index : mesh_.indices)
+        if (index >= vertexCount) throw Error("mesh: vertex index out of range");
+    if (mesh_.tangents.size() != vertexCount) mesh_.tangents.assign(vertexCount, glm::vec4(0.0f));
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const glm::vec3& p : mesh_.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    // Spawned rays are offset by a small fraction of the model's size: float positions carry a
+    // relative error of ~1e-7, Embree's watertight test a few ulps more.
+    float extent = glm::max(glm::max(glm::abs(lo.x), glm::abs(hi.x)),
+                            glm::max(glm::max(glm::abs(lo.y), glm::abs(hi.y)),
+                                     glm::max(glm::abs(lo.z), glm::abs(hi.z))));
+    epsilon_ = 1e-4f * glm::max(extent, 1e-3f);
+
+    impl_->device = rtcNewDevice(nullptr);
+    if (!impl_->device) throw Error("embree: cannot create a device");
+    impl_->scene = rtcNewScene(impl_->device);
+    rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+    RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    // rtcSetNewGeometryBuffer allocates with the padding Embree's SIMD loads need.
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertexCount));
+    for (size_t i = 0; i < vertexCount; ++i)
+        for (int c = 0; c < 3; ++c) vertices[3 * i + size_t(c)] = mesh_.positions[i][c];
+    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangleCount));
+    for (size_t i = 0; i < mesh_.indices.size(); ++i) indices[i] = mesh_.indices[i];
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(impl_->scene, geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(impl_->scene);
+    if (rtcGetDeviceError(impl_->device) != RTC_ERROR_NONE)
+        throw Error("embree: building the BVH failed");
+}
+
+MeshGeometry::~MeshGeometry() {
+    if (impl_->scene) rtcReleaseScene(impl_->scene);
+    if (impl_->device) rtcReleaseDevice(impl_->device);
+}
+
+bool MeshGeometry::intersect(const Ray& ray, float tMax, RayHit& hit) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rayHit;
+    rayHit.ray.org_x = ray.origin.x;
+    rayHit.ray.org_y = ray.origin.y;
+    rayHit.ray.org_z = ray.origin.z;
+    rayHit.ray.dir_x = ray.direction.x;
+    rayHit.ray.dir_y = ray.direction.y;
+    rayHit.ray.dir_z = ray.direction.z;
+    rayHit.ray.tnear = 0.0f;
+    rayHit.ray.tfar = tMax;
+    rayHit.ray.time = 0.0f;
+    rayHit.ray.mask = 0xFFFFFFFFu;
+    rayHit.ray.id = 0;
+    rayHit.ray.flags = 0;
+    rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(impl_->scene, &context, &rayHit);
+    if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    hit.t = rayHit.ray.tfar;
+    hit.primitive = rayHit.hit.primID;
+    hit.u = rayHit.hit.u;
+    hit.v = rayHit.hit.v;
+    return true;
+}
+
+bool MeshGeometry::occluded(const Ray& ray, float tMax) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay r;
+    r.org_x = ray.origin.x;
+    r.org_y = ray.origin.y;
+    r.org_z = ray.origin.z;
+    r.dir_x = ray.direction.x;
+    r.dir_y = ray.direction.y;
+    r.dir_z = ray.direction.z;
+    r.tnear = 0.0f;
+    r.tfar = tMax;
+    r.time = 0.0f;
+    r.mask = 0xFFFFFFFFu;
+    r.id = 0;
+    r.flags = 0;
+    rtcOccluded1(impl_->scene, &context, &r);
+    // Embree sets tfar to -inf when the ray is blocked.
+    return r.tfar < 0.0f;
+}
+
+SurfaceFrame MeshGeometry::frame(const Ray& ray, const RayHit& hit) const {
+    const uint32_t* tri = &mesh_.indices[size_t(hit.primitive) * 3];
+    const float w0 = 1.0f - hit.u - hit.v;
+    const glm::vec3& p0 = mesh_.positions[tri[0]];
+    const glm::vec3& p1 = mesh_.positions[tri[1]];
+    const glm::vec3& p2 = mesh_.positions[tri[2]];
+    SurfaceFrame f;
+    // The barycentric point, not origin + t dir: it lies on the triangle's plane to rounding.
+    f.position = w0 * p0 + hit.u * p1 + hit.v * p2;
+    glm::vec3 n = w0 * mesh_.normals[tri[0]] + hit.u * mesh_.normals[tri[1]] +
+                  hit.v * mesh_.normals[tri[2]];
+    glm::vec3 ng = glm::cross(p1 - p0, p2 - p0);
+    float ngLen = glm::length(ng);
+    ng = ngLen > 0.0f ? ng / ngLen : -ray.direction;
+    float nLen = glm::length(n);
+    n = nLen > 0.0f ? n / nLen : ng;
+    // The geometric normal points to the side the vertex normals do (winding is not trusted).
+    if (glm::dot(ng, n) < 0.0f) ng = -ng;
+    f.geometricNormal = ng;
+    f.normal = n;
+    glm::vec3 t = glm::vec3(w0 * mesh_.tangents[tri[0]] + hit.u * mesh_.tangents[tri[1]] +
+                            hit.v * mesh_.tangents[tri[2]]);
+    t -= n * glm::dot(n, t);
+    float tLen = glm::length(t);
+    f.tangent = tLen > 1e-6f ? t / tLen : shading::orthonormalTangent(n);
+    return f;
+}
+
+}  // namespace pbr::trace

@@ -1,0 +1,148 @@
+// path_integrator.h — the radiance of one camera path: unidirectional path tracing with
+// next-event estimation of the environment and BSDF sampling, combined by the power heuristic
+// (Veach 1997, sec. 9.2; pbrt-v4 PathIntegrator::Li). Internal to src/trace: a template over
+// the geometry so that no virtual call sits on the per-ray path.
+//
+// BSDF frame (the shared bsdf.glsl convention): +z = shading normal, +x = tangent. Opaque
+// materials (transmission weight 0) flip the frame so that wo is on the upper side (two-sided
+// surfaces, as the rasterizer shades them). Transmissive ones keep the outward normal: wo.z < 0
+// means the path is inside the object.
+#pragma once
+
+#include <cmath>
+
+#include "core/rng.h"
+#include "core/shading.h"
+#include "trace/environment_map.h"
+#include "trace/geometry.h"
+#include "trace/trace_options.h"
+
+namespace pbr::trace {
+
+struct PathResult {
+    glm::vec3 radiance;
+    bool hitGeometry;  // the primary ray hit the model (coverage)
+};
+
+// The environment in world space: the map turned by the scene's rotation (rotateY, equirect.glsl).
+struct EnvironmentLight {
+    const EnvironmentMap* map;
+    float rotationRadians;
+
+    glm::vec3 toMap(glm::vec3 world) const { return shading::rotateY(world, -rotationRadians); }
+    glm::vec3 radiance(glm::vec3 world) const { return map->lookup(toMap(world)); }
+    float pdf(glm::vec3 world) const { return map->pdf(toMap(world)); }
+};
+
+// Power heuristic with beta = 2 (Veach 1997, eq. 9.13) for one sample of each strategy.
+inline float powerHeuristic(float pdfA, float pdfB) {
+    float a = pdfA * pdfA;
+    float b = pdfB * pdfB;
+    return a + b > 0.0f ? a / (a + b) : 0.0f;
+}
+
+struct LocalFrame {
+    glm::vec3 t, b, n;
+    glm::vec3 toLocal(glm::vec3 v) const {
+        return glm::vec3(glm::dot(v, t), glm::dot(v, b), glm::dot(v, n));
+    }
+    glm::vec3 toWorld(glm::vec3 v) const { return v.x * t + v.y * b + v.z * n; }
+};
+
+template <class Geometry>
+struct PathIntegrator {
+    const Geometry* geometry;
+    EnvironmentLight environment;
+    shading::BsdfParams bsdf;
+    int maxDepth;
+    Strategy strategy;
+
+    bool opaque() const { return !(bsdf.transmissionWeight > 0.0f); }
+
+    // A ray leaving the surface point toward `direction`, offset along the geometric normal to
+    // the side it leaves through (so it cannot re-hit the surface it starts on).
+    Ray spawn(const SurfaceFrame& f, glm::vec3 direction) const {
+        float side = glm::dot(direction, f.geometricNormal) >= 0.0f ? 1.0f : -1.0f;
+        return Ray{f.position + (side * geometry->epsilon()) * f.geometricNormal, direction};
+    }
+
+    // `ray` has already been found to hit at `hit`; returns the radiance it carries back.
+    glm::vec3 radiance(Ray ray, RayHit hit, Pcg32& rng) const {
+        constexpr float kInfinity = std::numeric_limits<float>::infinity();
+        glm::vec3 L(0.0f);
+        glm::vec3 beta(1.0f);
+        float etaScale = 1.0f;
+        float bsdfPdf = 0.0f;  // density of the BSDF sample that produced `ray`
+        for (int depth = 0;; ++depth) {
+            SurfaceFrame surface = geometry->frame(ray, hit);
+            LocalFrame frame{surface.tangent, glm::cross(surface.normal, surface.tangent),
+                             surface.normal};
+            glm::vec3 wo = frame.toLocal(-ray.direction);
+            if (opaque() && wo.z < 0.0f) {
+                frame.n = -frame.n;
+                frame.b = -frame.b;
+                wo.y = -wo.y;
+                wo.z = -wo.z;
+            }
+            if (depth == maxDepth) break;
+
+            // Next-event estimation: one environment sample, shadow-tested.
+            if (strategy != Strategy::BsdfOnly) {
+                EnvironmentSample ls = environment.map->sample(rng.nextUint(), rng.nextFloat(),
+                                                               rng.nextFloat(), rng.nextFloat());
+                if (ls.pdf > 0.0f) {
+                    glm::vec3 wiWorld = shading::rotateY(ls.direction, environment.rotationRadians);
+                    glm::vec3 wi = frame.toLocal(wiWorld);
+                    glm::vec3 f = shading::evalBsdf(bsdf, wo, wi);
+                    if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) {
+                        if (!geometry->occluded(spawn(surface, wiWorld), kInfinity)) {
+                            float weight = strategy == Strategy::Mis
+                                               ? powerHeuristic(ls.pdf, shading::pdfBsdf(bsdf, wo, wi))
+                                               : 1.0f;
+                            L += beta * f * (std::abs(wi.z) * weight / ls.pdf) * ls.radiance;
+                        }
+                    }
+                }
+            }
+
+            // Continue the path by BSDF sampling.
+            glm::vec3 u(rng.nextFloat(), rng.nextFloat(), rng.nextFloat());
+            shading::BsdfSample bs = shading::sampleBsdf(bsdf, wo, u);
+            if (!(bs.pdf > 0.0f)) break;
+            glm::vec3 throughput = bs.f * (std::abs(bs.wi.z) / bs.pdf);
+            if (!(throughput.x > 0.0f || throughput.y > 0.0f || throughput.z > 0.0f)) break;
+            beta *= throughput;
+            // A refraction changes radiance by 1 / eta'^2; roulette on the eta-free throughput
+            // (pbrt-v4's etaScale) so that paths inside glass are not killed for it.
+            if (wo.z * bs.wi.z < 0.0f) etaScale *= wo.z > 0.0f ? bsdf.eta * bsdf.eta
+                                                               : 1.0f / (bsdf.eta * bsdf.eta);
+            bsdfPdf = bs.pdf;
+            glm::vec3 wiWorld = frame.toWorld(bs.wi);
+            ray = spawn(surface, glm::normalize(wiWorld));
+
+            if (!geometry->intersect(ray, kInfinity, hit)) {
+                if (strategy != Strategy::LightOnly) {
+                    glm::vec3 Le = environment.radiance(ray.direction);
+                    float weight = strategy == Strategy::Mis
+                                       ? powerHeuristic(bsdfPdf, environment.pdf(ray.direction))
+                                       : 1.0f;
+                    L += beta * Le * weight;
+                }
+                break;
+            }
+
+            // Russian roulette (pbrt-v4 PathIntegrator): survive with the throughput's size.
+            if (depth + 1 >= kRussianRouletteDepth) {
+                float rrBeta = shading::maxComponent(beta) * etaScale;
+                if (rrBeta < 1.0f) {
+                    float q = glm::max(0.0f, 1.0f - rrBeta);
+                    if (rng.nextFloat() < q) break;
+                    beta /= 1.0f - q;
+                }
+            }
+        }
+        return L;
+    }
+};
+
+}  // namespace pbr::trace

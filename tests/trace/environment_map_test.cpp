@@ -1,0 +1,87 @@
+// The environment sampler: its density integrates to 1, matches what sample() reports, and
+// light-sampled estimates of the map's integral agree with uniform sphere sampling.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/rng.h"
+#include "trace/environment_map.h"
+#include "trace_test_util.h"
+
+namespace pbr::test {
+namespace {
+
+glm::vec3 uniformSphere(float u1, float u2) {
+    float z = 1.0f - 2.0f * u1;
+    float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+    float phi = shading::TWO_PI * u2;
+    return glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
+}
+
+TEST(EnvironmentMap, DensityIsNormalisedAndConsistent) {
+    trace::EnvironmentMap map(sunSkyEnvironment());
+    Pcg32 rng(1);
+    const int n = 200000;
+    double pdfIntegral = 0.0, uniformIntegral = 0.0, sampledIntegral = 0.0, sampledSq = 0.0,
+           uniformSq = 0.0;
+    int mismatches = 0;
+    for (int i = 0; i < n; ++i) {
+        glm::vec3 d = uniformSphere(rng.nextFloat(), rng.nextFloat());
+        double l = double(shading::luminance(map.lookup(d))) * 4.0 * double(shading::PI);
+        pdfIntegral += double(map.pdf(d)) * 4.0 * double(shading::PI);
+        uniformIntegral += l;
+        uniformSq += l * l;
+        trace::EnvironmentSample s =
+            map.sample(rng.nextUint(), rng.nextFloat(), rng.nextFloat(), rng.nextFloat());
+        ASSERT_GT(s.pdf, 0.0f);
+        double e = double(shading::luminance(s.radiance)) / double(s.pdf);
+        sampledIntegral += e;
+        sampledSq += e * e;
+        float pdfAgain = map.pdf(s.direction);
+        if (std::abs(pdfAgain - s.pdf) > 1e-4f * s.pdf) ++mismatches;
+    }
+    pdfIntegral /= n;
+    uniformIntegral /= n;
+    sampledIntegral /= n;
+    double seUniform = std::sqrt((uniformSq / n - uniformIntegral * uniformIntegral) / n);
+    double seSampled = std::sqrt((sampledSq / n - sampledIntegral * sampledIntegral) / n);
+    // Uniform estimate of integral pdf = 1; the pdf's spread makes its error ~1% at 2e5 samples
+    // (the sun's texels are 1000x denser than the sky's): measured 1.00x.
+    EXPECT_NEAR(pdfIntegral, 1.0, 0.03);
+    EXPECT_NEAR(sampledIntegral, uniformIntegral,
+                4.0 * std::sqrt(seUniform * seUniform + seSampled * seSampled));
+    // Importance sampling must beat uniform sampling by far on a map with a sun.
+    EXPECT_LT(seSampled, 0.25 * seUniform);
+    // pdf(direction of a sample) is the density sample() reported, up to texel-edge rounding
+    // (uv -> direction -> uv may land in the neighbouring texel): measured MISMATCH of 2e5.
+    EXPECT_LT(mismatches, n / 1000) << "pdf(sample.direction) differs from sample.pdf";
+    std::printf("pdf integral %.5f, mismatches %d, se sampled/uniform %.4g\n", pdfIntegral,
+                mismatches, seSampled / seUniform);
+}
+
+TEST(EnvironmentMap, BlackMapHasNoSamples) {
+    trace::EnvironmentMap map(constantEnvironment(0.0f));
+    trace::EnvironmentSample s = map.sample(123u, 0.5f, 0.5f, 0.5f);
+    EXPECT_EQ(s.pdf, 0.0f);
+    EXPECT_EQ(map.pdf(glm::vec3(0, 1, 0)), 0.0f);
+}
+
+TEST(EnvironmentMap, BilinearLookupWrapsInUAndClampsInV) {
+    // Texel values = column index: just across the seam (u = 0) the lookup blends the last and
+    // the first column half and half; above the top texel centre it clamps to row 0.
+    Image img(8, 4);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 8; ++x) img.at(x, y) = glm::vec4(float(x), float(y), 0.0f, 1.0f);
+    trace::EnvironmentMap map(img);
+    glm::vec3 seam = map.lookupUv(glm::vec2(0.0f, 0.5f));
+    EXPECT_NEAR(seam.x, 3.5f, 1e-5f);  // (7 + 0) / 2
+    glm::vec3 top = map.lookupUv(glm::vec2(0.5f / 8.0f, 0.0f));
+    EXPECT_NEAR(top.x, 0.0f, 1e-5f);
+    EXPECT_NEAR(top.y, 0.0f, 1e-5f);
+    glm::vec3 centre = map.lookupUv(glm::vec2(2.5f / 8.0f, 1.5f / 4.0f));
+    EXPECT_NEAR(centre.x, 2.0f, 1e-5f);
+    EXPECT_NEAR(centre.y, 1.0f, 1e-5f);
+}
+
+}  // namespace
+}  // namespace pbr::test

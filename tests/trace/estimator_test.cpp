@@ -1,0 +1,69 @@
+// BSDF-only, light-only and MIS renders of one glossy scene converge to the same image mean
+// (within 3 standard errors), and MIS has the lowest variance of the three.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "trace_test_util.h"
+
+namespace pbr::test {
+namespace {
+
+struct Estimate {
+    double mean;            // mean luminance over fully covered pixels
+    double standardError;   // of that mean
+    double meanVariance;    // mean per-pixel variance of one sample
+};
+
+Estimate estimate(const TraceResult& r) {
+    Estimate e{0.0, 0.0, 0.0};
+    double sumVar = 0.0;
+    int n = 0;
+    for (size_t i = 0; i < r.image.pixels.size(); ++i) {
+        const glm::vec4& p = r.image.pixels[i];
+        if (p.a < 1.0f) continue;
+        e.mean += double(shading::luminance(glm::vec3(p)));
+        sumVar += double(r.variance[i]) / r.spp;
+        e.meanVariance += double(r.variance[i]);
+        ++n;
+    }
+    e.mean /= n;
+    e.standardError = std::sqrt(sumVar) / n;
+    e.meanVariance /= n;
+    return e;
+}
+
+Estimate render(const Material& m, trace::Strategy strategy, int spp) {
+    trace::TraceOptions options;
+    options.strategy = strategy;
+    options.seed = 7;
+    return estimate(traceScene(sphereScene(m, 24), sunSkyEnvironment(), spp, options));
+}
+
+void expectAgreement(const Estimate& a, const Estimate& b, const char* what) {
+    double tolerance = 3.0 * std::sqrt(a.standardError * a.standardError +
+                                       b.standardError * b.standardError);
+    EXPECT_LE(std::abs(a.mean - b.mean), tolerance)
+        << what << ": " << a.mean << " vs " << b.mean;
+}
+
+TEST(Estimators, AgreeAndMisHasTheLowestVarianceOnGlossyPlastic) {
+    Material m = shading::makeDefaultMaterial();
+    m.baseColor = glm::vec3(0.8f, 0.05f, 0.05f);
+    m.roughness = 0.3f;
+    Estimate mis = render(m, trace::Strategy::Mis, 64);
+    Estimate bsdf = render(m, trace::Strategy::BsdfOnly, 64);
+    Estimate light = render(m, trace::Strategy::LightOnly, 64);
+    expectAgreement(mis, bsdf, "MIS vs BSDF-only");
+    expectAgreement(mis, light, "MIS vs light-only");
+    expectAgreement(bsdf, light, "BSDF-only vs light-only");
+    EXPECT_LT(mis.meanVariance, bsdf.meanVariance);
+    EXPECT_LT(mis.meanVariance, light.meanVariance);
+    std::printf("mean: mis %.5f +- %.5f  bsdf %.5f +- %.5f  light %.5f +- %.5f\n"
+                "variance per sample: mis %.4g  bsdf %.4g  light %.4g\n",
+                mis.mean, mis.standardError, bsdf.mean, bsdf.standardError, light.mean,
+                light.standardError, mis.meanVariance, bsdf.meanVariance, light.meanVariance);
+}
+
+}  // namespace
+}  // namespace pbr::test
