@@ -224,6 +224,10 @@ FN BsdfSample sampleBsdf(BsdfParams p, vec3 wo, vec3 u) {
         wi = sampleDielectric(wo, vec3(uChoice, u.y, u.z), p.eta, p.alphaX, p.alphaY);
     }
     if (dot(wi, wi) <= 0.0f) return s;
+    // A reflection strategy whose direction fell below the horizon has failed; it must not be
+    // returned even where the dielectric's density is positive there, or the returned directions
+    // would not follow pdfBsdf (the mixture's density counts each strategy only where it can land).
+    if (x < w.diffuse + w.specular + w.clearcoat && wi.z <= 0.0f) return s;
     s.wi = wi;
     s.pdf = pdfBsdf(p, wo, wi);
     if (!(s.pdf > 0.0f)) {

@@ -68,21 +68,27 @@ ChiSquareResult chiSquareTest(const std::function<bool(Pcg32&, glm::vec3&)>& sam
         ++result.validSamples;
     }
 
-    // Simpson's rule in (theta, phi) with the sin(theta) Jacobian, 5x5 nodes per cell.
+    // Gauss-Legendre, 5x5 nodes per cell in (theta, phi) with the sin(theta) Jacobian. The nodes
+    // lie strictly inside the cells: a rule with nodes on the cell edges (Simpson) evaluates the
+    // pdf *at* theta = pi/2, where a reflection pdf jumps to 0, and so gives the first row below
+    // the horizon expected samples it can never receive (that false mass was 0.2% at GGX alpha 1).
     const int nodes = 5;
-    const double simpson[nodes] = {1, 4, 2, 4, 1};
+    const double gaussX[nodes] = {-0.9061798459386640, -0.5384693101056831, 0.0,
+                                  0.5384693101056831, 0.9061798459386640};
+    const double gaussW[nodes] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                  0.4786286704993665, 0.2369268850561891};
     for (int ti = 0; ti < thetaBins; ++ti) {
         for (int pi = 0; pi < phiBins; ++pi) {
             double sum = 0.0;
             for (int a = 0; a < nodes; ++a) {
-                double theta = (ti + a / double(nodes - 1)) * dTheta;
+                double theta = (ti + 0.5 + 0.5 * gaussX[a]) * dTheta;
                 for (int b = 0; b < nodes; ++b) {
-                    double phi = (pi + b / double(nodes - 1)) * dPhi;
-                    sum += simpson[a] * simpson[b] * pdf(directionFromAngles(theta, phi)) *
+                    double phi = (pi + 0.5 + 0.5 * gaussX[b]) * dPhi;
+                    sum += gaussW[a] * gaussW[b] * pdf(directionFromAngles(theta, phi)) *
                            std::sin(theta);
                 }
             }
-            double integral = sum * (dTheta / 12.0) * (dPhi / 12.0);
+            double integral = sum * (0.5 * dTheta) * (0.5 * dPhi);
             expected[static_cast<size_t>(ti * phiBins + pi)] = integral * sampleCount;
             result.pdfIntegral += integral;
         }

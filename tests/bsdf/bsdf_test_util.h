@@ -49,24 +49,28 @@ inline glm::vec3 directionFromAngles(double theta, double phi) {
                      static_cast<float>(std::cos(theta)));
 }
 
-// Integral of g over the sphere (or the upper hemisphere) in (cos theta, phi), with the midpoint
-// rule on an n x 2n grid: the measure dmu dphi is the solid angle, so no Jacobian is needed.
+// Integral of g over the sphere (or the upper hemisphere) with the midpoint rule on an n x 2n
+// grid in (t, phi). For the hemisphere mu = cos(theta) = 1 - t^2 (dmu = 2t dt), which puts the
+// nodes close together at the pole, where glossy densities peak: a GGX NDF of alpha 0.1 is
+// ~alpha^2 = 0.01 wide in mu, and a grid uniform in mu at n = 1024 misses its integral by 0.3%.
+// The sphere uses mu uniform in [-1, 1] (dmu dphi is the solid angle).
 inline double integrateSphere(const std::function<double(glm::vec3)>& g, int n, bool upperOnly) {
-    double muLo = upperOnly ? 0.0 : -1.0;
-    double dmu = (1.0 - muLo) / n;
+    double dt = 1.0 / n;
     double dphi = 2.0 * M_PI / (2 * n);
     double sum = 0.0;
     for (int i = 0; i < n; ++i) {
-        double mu = muLo + (i + 0.5) * dmu;
+        double t = (i + 0.5) * dt;
+        double mu = upperOnly ? 1.0 - t * t : -1.0 + 2.0 * t;
+        double jacobian = upperOnly ? 2.0 * t : 2.0;
         double sinTheta = std::sqrt(std::max(0.0, 1.0 - mu * mu));
         for (int j = 0; j < 2 * n; ++j) {
             double phi = (j + 0.5) * dphi;
             glm::vec3 w(static_cast<float>(sinTheta * std::cos(phi)),
                         static_cast<float>(sinTheta * std::sin(phi)), static_cast<float>(mu));
-            sum += g(w);
+            sum += g(w) * jacobian;
         }
     }
-    return sum * dmu * dphi;
+    return sum * dt * dphi;
 }
 
 // Upper tail of the chi-square distribution: Q(dof/2, x/2), the regularised upper incomplete
