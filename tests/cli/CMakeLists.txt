@@ -1,0 +1,46 @@
+# tests/cli: the command-line contract of `pbrview` (subcommands, exit codes, outputs) that
+# users' scripts rely on. Each test runs build/pbrview and checks its exit status, and where it
+# matters a pattern in its output.
+
+# name, expected exit status, regex the combined output must match ("" = any), args...
+function(pbr_cli_test name expected pattern)
+    add_test(NAME cli_${name}
+             COMMAND sh -c "out=$(\"$0\" \"$@\" 2>&1); s=$?; echo \"$out\"; [ $s -eq ${expected} ] || { echo \"exit $s, expected ${expected}\"; exit 1; }"
+                     $<TARGET_FILE:pbrview> ${ARGN})
+    if(NOT pattern STREQUAL "")
+        set_tests_properties(cli_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${pattern}")
+    endif()
+endfunction()
+
+set(cli_dir "${CMAKE_CURRENT_BINARY_DIR}/files")
+file(MAKE_DIRECTORY "${cli_dir}")
+file(WRITE "${cli_dir}/malformed.json" "{ \"roughness\": 0.5, ")
+file(WRITE "${cli_dir}/out_of_range.json" "{ \"metallic\": 1.5 }")
+file(WRITE "${cli_dir}/unknown_key.json" "{ \"shininess\": 0.5 }")
+file(WRITE "${cli_dir}/ok.json" "{ \"baseColor\": [0.5, 0.5, 0.5], \"roughness\": 0.3 }")
+
+pbr_cli_test(help 0 "brdf" --help)
+pbr_cli_test(unknown_subcommand 2 "" no-such-command)
+# Lambertian albedo 0.5 at normal incidence: f = 0.5 / pi = 0.159154943.
+pbr_cli_test(brdf_eval_lambert 0 "f = 0\\.15915" brdf eval --set model=lambert
+             --set baseColor=0.5,0.5,0.5 --wi 0,0,1 --wo 0.6,0,0.8)
+pbr_cli_test(brdf_eval_json_file 0 "f = " brdf eval --material "${cli_dir}/ok.json" --wi 0,0,1
+             --wo 0,0.6,0.8)
+pbr_cli_test(brdf_eval_zero_direction 2 "cannot be normalised" brdf eval --wi 0,0,0 --wo 0,0,1)
+pbr_cli_test(brdf_eval_bad_direction 2 "" brdf eval --wi 0,x,1 --wo 0,0,1)
+pbr_cli_test(brdf_unknown_key 2 "unknown material key 'foo'" brdf --set foo=1)
+pbr_cli_test(brdf_out_of_range 2 "outside \\[0, 1\\]" brdf --set roughness=3)
+pbr_cli_test(brdf_unknown_preset 2 "no_such_preset" brdf --material no_such_preset)
+pbr_cli_test(brdf_malformed_json 2 "malformed.json" brdf --material "${cli_dir}/malformed.json")
+pbr_cli_test(brdf_json_out_of_range 2 "out_of_range.json" brdf --material "${cli_dir}/out_of_range.json")
+pbr_cli_test(brdf_json_unknown_key 2 "shininess" brdf --material "${cli_dir}/unknown_key.json")
+# The report writes both CSVs into --out (and nothing half-written on failure: atomic writes).
+add_test(NAME cli_brdf_writes_csv
+         COMMAND sh -c "rm -rf \"$1\" && \"$0\" brdf --material velvet --samples 256 --out \"$1\" >/dev/null && test -s \"$1/albedo.csv\" && test -s \"$1/slices.csv\""
+                 $<TARGET_FILE:pbrview> "${cli_dir}/brdf_out")
+# Every shipped preset loads.
+file(GLOB presets "${PROJECT_SOURCE_DIR}/assets/materials/*.json")
+foreach(preset IN LISTS presets)
+    get_filename_component(name "${preset}" NAME_WE)
+    pbr_cli_test(preset_${name} 0 "f = " brdf eval --material ${name} --wi 0,0,1 --wo 0.6,0,0.8)
+endforeach()
