@@ -30,4 +30,16 @@ vec3 cubeFaceDirection(int face, vec2 st) {
 // Omega_p of filtered importance sampling (Krivanek & Colbert 2008, eq. 13, 4 pi / (6 n^2)).
 float cubeTexelSolidAngle(float n) { return 4.0f * PI / (6.0f * n * n); }
 
+// Solid angle of texel (i, j) of a face of size n: the integral of dA / (1 + a^2 + b^2)^(3/2)
+// over the texel on the plane at distance 1, in closed form through the corner function
+// atan(ab / sqrt(1 + a^2 + b^2)) (Driscoll, "Cubemap texel solid angle", 2012).
+float cornerArea(float a, float b) { return atan(a * b, sqrt(1.0f + a * a + b * b)); }
+float texelSolidAngle(int i, int j, int n) {
+    float x0 = 2.0f * float(i) / float(n) - 1.0f;
+    float y0 = 2.0f * float(j) / float(n) - 1.0f;
+    float x1 = 2.0f * float(i + 1) / float(n) - 1.0f;
+    float y1 = 2.0f * float(j + 1) / float(n) - 1.0f;
+    return cornerArea(x0, y0) - cornerArea(x0, y1) - cornerArea(x1, y0) + cornerArea(x1, y1);
+}
+
 #endif  // PBR_IBL_CUBE_FACE_GLSL

@@ -10,14 +10,15 @@ uniform sampler2D uMsTable;
 vec2 msTableTexel(int ix, int iy) { return texelFetch(uMsTable, ivec2(ix, iy), 0).xy; }
 #include "lut_integrands.glsl"
 
-uniform float uSize;
+uniform int uSize;
 uniform int uSampleCount;
 
 layout(location = 0) out vec4 outDfg;
 layout(location = 1) out vec4 outCoat;
 
 void main() {
-    vec2 xy = gl_FragCoord.xy / uSize;
+    ivec2 texel = ivec2(gl_FragCoord.xy);
+    vec2 xy = vec2(lutNoV(texel.x, uSize), lutRoughness(texel.y, uSize));
     vec2 dfg = integrateDfg(xy.x, xy.y, uSampleCount);
     vec3 diffuse = integrateDiffuseAlbedos(xy.x, xy.y, uSampleCount);
     outDfg = vec4(dfg, diffuse.x, diffuse.y);

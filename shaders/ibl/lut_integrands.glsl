@@ -3,12 +3,17 @@
 // (lut.frag) and the CPU reference (src/ibl/lut_cpu.cpp) run the very same code. Every
 // integrand is a term of the shared BSDF; nothing here restates a BRDF formula.
 //
-// Table layout (texel centres): x = NoV = (i + 0.5) / N, y = (j + 0.5) / N is the perceptual
-// roughness (the clearcoat column: clearcoatGloss). Estimates use the Hammersley set.
+// Table layout: x = NoV = (i + 0.5) / N at texel centres (NoV = 0 has no view direction), y = j /
+// (N - 1) is the perceptual roughness (the clearcoat column: clearcoatGloss), so that roughness
+// 0 and 1, where presets live, are rows rather than clamped extrapolations (as energy.glsl's
+// table). Estimates use the Hammersley set.
 #ifndef PBR_IBL_LUT_INTEGRANDS_GLSL
 #define PBR_IBL_LUT_INTEGRANDS_GLSL
 
 #include "../shared/bsdf.glsl"
+
+FN float lutNoV(int i, int size) { return (float(i) + 0.5f) / float(size); }
+FN float lutRoughness(int j, int size) { return float(j) / float(size - 1); }
 
 // The view direction in the local frame for a given NoV (azimuth 0).
 FN vec3 lutViewDirection(float NoV) { return vec3(safeSqrt(1.0f - NoV * NoV), 0.0f, NoV); }

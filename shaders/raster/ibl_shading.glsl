@@ -6,6 +6,8 @@
 // [2] Kulla & Conty 2017: multiple scattering, albedo F_ms (1 - E(NoV)), near-diffuse angular shape.
 // [3] McAuley 2019 / Filament: the bent reflection vector for anisotropic GGX.
 // [4] Filament "solid sphere" refraction model for the transmitted lookup.
+// [5] Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", sec. 4.9.3 and listings 22 and 26:
+//     dominant directions of the specular and of the Disney diffuse lobe.
 // Includers define msTableTexel and include shared/bsdf.glsl first.
 #ifndef PBR_RASTER_IBL_SHADING_GLSL
 #define PBR_RASTER_IBL_SHADING_GLSL
@@ -19,10 +21,22 @@ uniform float uEnvRotation;  // radians about +Y (shared rotateY)
 
 // Rotated environment lookups: the maps are built unrotated, the rotation is per frame.
 vec3 envDirection(vec3 d) { return rotateY(d, -uEnvRotation); }
+// Level i of the prefiltered chain holds perceptual roughness (i / maxLod)^2 (environment_maps.h,
+// prefilterLevelRoughness): levels crowd toward the mirror, where the lobe changes fastest, so
+// a roughness between two levels blends two similar lobes (with a linear spacing, roughness 0.03
+// read 16% of the roughness-0.2 level and leaked light into dark reflections).
 vec3 prefilteredRadiance(vec3 d, float perceptualRoughness) {
-    return textureLod(uPrefiltered, envDirection(d), perceptualRoughness * uPrefilteredMaxLod).rgb;
+    float lod = sqrt(saturate(perceptualRoughness)) * uPrefilteredMaxLod;
+    return textureLod(uPrefiltered, envDirection(d), lod).rgb;
 }
 vec3 diffuseIrradiance(vec3 n) { return textureLod(uIrradiance, envDirection(n), 0.0f).rgb; }
+
+// Texture coordinates of the LUTs' layout (lut_integrands.glsl): NoV at texel centres, rows at
+// y = j / (N - 1), so y = 0 and 1 land on the first and last row's centres.
+vec2 lutCoord(float NoV, float y) {
+    float n = float(textureSize(uDfgLut, 0).y);
+    return vec2(NoV, (saturate(y) * (n - 1.0f) + 0.5f) / n);
+}
 
 // F0 of the transmissive dielectric's reflection, from its index (Schlick's F0 for the exact
 // Fresnel of lobe_dielectric; the split sum needs a Schlick form).
@@ -30,10 +44,28 @@ float dielectricF0(float eta) { return sqr((eta - 1.0f) / (eta + 1.0f)); }
 
 // N, T, B: world-space shading frame (T along alphaX); V: unit direction toward the eye;
 // clearcoatGloss: the material's, the coat LUT's y axis.
+// Burley's retro-reflection makes the diffuse lobe's weight lean toward V as roughness grows; the
+// irradiance is read along Frostbite's fitted dominant direction [5, listing 26] (alpha = the
+// GGX alpha of the diffuse roughness). A uniform environment is unaffected.
+vec3 diffuseDominantDirection(vec3 N, vec3 V, float NoV, float alpha) {
+    float a = 1.02341f * alpha - 1.51174f;
+    float b = -0.511705f * alpha + 0.755868f;
+    float t = saturate((NoV * a + b) * alpha);
+    return normalize(mix(N, V, t));
+}
+
+// The GGX lobe's peak leans from R toward N as roughness grows (the off-specular peak) [5,
+// listing 22].
+vec3 specularDominantDirection(vec3 N, vec3 R, float alpha) {
+    float smoothness = saturate(1.0f - alpha);
+    return normalize(mix(N, R, smoothness * (sqrt(smoothness) + alpha)));
+}
+
 vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss) {
     float NoV = clamp(dot(N, V), 1e-4f, 1.0f);
-    vec3 irradiance = diffuseIrradiance(N);
-    if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * irradiance;
+    if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * diffuseIrradiance(N);
+    vec3 irradiance = diffuseIrradiance(
+        diffuseDominantDirection(N, V, NoV, sqr(p.perceptualRoughness)));
 
     // Anisotropic GGX: the isotropic geometric-mean roughness (as energy.glsl uses) and a
     // reflection vector bent toward the stretched direction [3].
@@ -49,18 +81,22 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
         R = reflect(-V, normalize(mix(N, anisotropicNormal, bend)));
     }
 
-    vec4 dfg = texture(uDfgLut, vec2(NoV, roughness));
-    vec4 coatLut = texture(uCoatLut, vec2(NoV, 0.5f));
+    vec4 dfg = texture(uDfgLut, lutCoord(NoV, roughness));
+    vec4 coatLut = texture(uCoatLut, lutCoord(NoV, 0.5f));
 
     // Diffuse: Burley / HK directional albedo x irradiance; sheen likewise.
-    vec4 dfgDiffuse = texture(uDfgLut, vec2(NoV, p.perceptualRoughness));
+    vec4 dfgDiffuse = texture(uDfgLut, lutCoord(NoV, p.perceptualRoughness));
     float diffuseAlbedo = mix(dfgDiffuse.z, dfgDiffuse.w, p.subsurface);
     vec3 base = (p.diffuseColor * diffuseAlbedo + p.sheenColor * coatLut.x) * irradiance;
 
     // GGX specular [1] and its multiple-scattering lobe [2].
-    vec3 specular = prefilteredRadiance(R, roughness) * (p.specularF0 * dfg.x + dfg.y);
+    vec3 specular = prefilteredRadiance(R, roughness) *
+                    (p.specularF0 * dfg.x + dfg.y);
+    // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
+    // uniform), so it takes the cosine-weighted irradiance around N.
     if (p.energyCompensation)
-        specular += p.msFresnel * max(1.0f - ggxEss(NoV, p.msRoughness), 0.0f) * irradiance;
+        specular += p.msFresnel * max(1.0f - ggxEss(NoV, p.msRoughness), 0.0f) *
+                    diffuseIrradiance(N);
     base += p.specularWeight * specular;
 
     // Transmission: reflection with the dielectric's F0, and the refracted lookup through a
@@ -82,7 +118,7 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     if (p.clearcoat <= 0.0f) return base;
     // Clearcoat: a second lookup with the coat's GGX-equivalent roughness sqrt(alpha), its
     // albedo from the LUT, and the base attenuated by 1 - clearcoat F_coat(NoV).
-    vec2 coatAlbedo = texture(uCoatLut, vec2(NoV, saturate(clearcoatGloss))).xy;
+    vec2 coatAlbedo = texture(uCoatLut, lutCoord(NoV, clearcoatGloss)).xy;
     vec3 Rc = reflect(-V, N);
     vec3 coat = p.clearcoat * coatAlbedo.y * prefilteredRadiance(Rc, sqrt(p.clearcoatAlpha));
     return coat + (1.0f - p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV)) * base;

@@ -12,7 +12,8 @@ namespace pbr::cli {
 
 namespace {
 
-const char* kDiffFooter = R"(Images are compared in linear radiance (PNG is sRGB-decoded on reading) over the
+const char* kDiffFooter =
+    R"(Images are compared in linear radiance (PNG is sRGB-decoded on reading) over the
 covered pixels: those where REF's alpha >= 0.5 (--mask alpha, the default), or every
 pixel (--mask none). With N covered pixels, c over r,g,b, t = TEST, r = REF:
   RMSE    sqrt(sum (t-r)^2 / 3N)
@@ -71,10 +72,9 @@ void setup(CLI::App& app) {
     cmd->add_option("--heatmap", options->files.heatmapPath,
                     "write the FLIP error map as a magma PNG (atomically)");
     CLI::Option* fail = cmd->add_option("--fail", options->fail, "fail threshold T");
-    CLI::Option* failPercent =
-        cmd->add_option("--fail-percent", options->failPercent,
-                        "fail if more than P % of covered pixels exceed T")
-            ->check(CLI::Range(0.0, 100.0));
+    CLI::Option* failPercent = cmd->add_option("--fail-percent", options->failPercent,
+                                               "fail if more than P % of covered pixels exceed T")
+                                   ->check(CLI::Range(0.0, 100.0));
     CLI::Option* warn = cmd->add_option("--warn", options->warn, "warn threshold T");
     cmd->add_flag("--json", options->files.json, "print one JSON object with every metric");
     cmd->add_option("--flip", options->flip, "auto: HDR-FLIP for .exr/.hdr input; ldr; hdr")

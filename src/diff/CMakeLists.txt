@@ -9,6 +9,7 @@ add_library(pbr_diff STATIC
     flip_color.cpp
     flip_filter.cpp
     heatmap.cpp
-    magma.cpp)
+    magma.cpp
+    side_by_side.cpp)
 target_link_libraries(pbr_diff PUBLIC pbr_core pbr_image)
 target_compile_options(pbr_diff PRIVATE ${PBR_SHARED_WARNINGS})

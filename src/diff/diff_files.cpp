@@ -45,8 +45,8 @@ int diffFiles(const DiffFilesOptions& options, std::FILE* out, std::FILE* err) {
     bool anyHdr = isHdrFile(options.testPath) || isHdrFile(options.referencePath);
     DiffSettings settings = options.settings;
     settings.hdrFlip = options.hdrFlip.value_or(anyHdr);
-    settings.tonemap = options.tonemap.value_or(anyHdr ? shading::TONEMAP_NEUTRAL
-                                                       : shading::TONEMAP_LINEAR);
+    settings.tonemap =
+        options.tonemap.value_or(anyHdr ? shading::TONEMAP_NEUTRAL : shading::TONEMAP_LINEAR);
     DiffReport report;
     try {
         report = compareImages(test, reference, settings);

@@ -36,24 +36,35 @@ const double kInfinity = std::numeric_limits<double>::infinity();
 // "exceeding" means falling below. An unset threshold means "any difference".
 bool aggregateExceeds(const DiffReport& r, Metric m, std::optional<double> threshold) {
     switch (m) {
-        case Metric::Psnr: return r.psnr < threshold.value_or(kInfinity);
-        case Metric::Rmse: return r.rmse > threshold.value_or(0.0);
-        case Metric::RelMae: return r.relMae > threshold.value_or(0.0);
-        default: return r.flipMean > threshold.value_or(0.0);
+        case Metric::Psnr:
+            return r.psnr < threshold.value_or(kInfinity);
+        case Metric::Rmse:
+            return r.rmse > threshold.value_or(0.0);
+        case Metric::RelMae:
+            return r.relMae > threshold.value_or(0.0);
+        default:
+            return r.flipMean > threshold.value_or(0.0);
     }
 }
 
 }  // namespace
 
-Metric decidingMetric(Metric metric) { return metric == Metric::All ? Metric::Flip : metric; }
+Metric decidingMetric(Metric metric) {
+    return metric == Metric::All ? Metric::Flip : metric;
+}
 
 const char* metricName(Metric metric) {
     switch (metric) {
-        case Metric::Flip: return "flip";
-        case Metric::Psnr: return "psnr";
-        case Metric::Rmse: return "rmse";
-        case Metric::RelMae: return "relmae";
-        default: return "all";
+        case Metric::Flip:
+            return "flip";
+        case Metric::Psnr:
+            return "psnr";
+        case Metric::Rmse:
+            return "rmse";
+        case Metric::RelMae:
+            return "relmae";
+        default:
+            return "all";
     }
 }
 
@@ -74,7 +85,8 @@ DiffReport compareImages(const Image& test, const Image& reference, const DiffSe
                     kExitSizeMismatch);
     Metric deciding = decidingMetric(settings.metric);
     if (settings.failPercent && deciding == Metric::Psnr)
-        throw Error("--fail-percent needs a per-pixel error; PSNR has none (use flip, rmse or relmae)");
+        throw Error(
+            "--fail-percent needs a per-pixel error; PSNR has none (use flip, rmse or relmae)");
 
     DiffReport r;
     r.width = reference.width;
@@ -85,8 +97,9 @@ DiffReport compareImages(const Image& test, const Image& reference, const DiffSe
         for (size_t i = 0; i < n; ++i) r.covered[i] = reference.pixels[i].w >= kCoveredAlpha;
     r.coveredPixels = static_cast<size_t>(std::count(r.covered.begin(), r.covered.end(), 1));
     if (r.coveredPixels == 0)
-        throw Error("the reference's alpha covers no pixel (alpha >= 0.5 nowhere); "
-                    "use --mask none to compare every pixel");
+        throw Error(
+            "the reference's alpha covers no pixel (alpha >= 0.5 nowhere); "
+            "use --mask none to compare every pixel");
 
     double squared = 0.0, displaySquared = 0.0, absolute = 0.0, referenceAbsolute = 0.0;
     for (size_t i = 0; i < n; ++i) {
@@ -143,7 +156,8 @@ DiffReport compareImages(const Image& test, const Image& reference, const DiffSe
             } else if (deciding == Metric::Rmse) {
                 r.pixelError[i] = std::max(d.x, std::max(d.y, d.z));
             } else {
-                double sum = static_cast<double>(d.x) + static_cast<double>(d.y) + static_cast<double>(d.z);
+                double sum =
+                    static_cast<double>(d.x) + static_cast<double>(d.y) + static_cast<double>(d.z);
                 r.pixelError[i] = static_cast<float>(meanReference > 0.0 ? sum / meanReference
                                                      : sum > 0.0         ? kInfinity
                                                                          : 0.0);

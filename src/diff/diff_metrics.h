@@ -69,14 +69,14 @@ struct DiffReport {
     double flipMean = 0.0;
     double flipMax = 0.0;
     bool hdrFlip = false;
-    ExposureRange exposures;          // HDR-FLIP only
-    std::vector<float> flipMap;       // width * height, row-major; the heat map's input
-    std::vector<uint8_t> covered;     // width * height, 1 where covered
-    std::vector<float> pixelError;    // width * height, the per-pixel error below (0 where not
-                                      // covered; empty for PSNR)
-    double percentOverFail = 0.0;     // % of covered pixels whose pixel error exceeds the fail
-                                      // threshold (0 when unset); NaN for PSNR (no pixel error)
-    int status = kExitPass;           // kExitPass, kExitWarn or kExitFail
+    ExposureRange exposures;        // HDR-FLIP only
+    std::vector<float> flipMap;     // width * height, row-major; the heat map's input
+    std::vector<uint8_t> covered;   // width * height, 1 where covered
+    std::vector<float> pixelError;  // width * height, the per-pixel error below (0 where not
+                                    // covered; empty for PSNR)
+    double percentOverFail = 0.0;   // % of covered pixels whose pixel error exceeds the fail
+                                    // threshold (0 when unset); NaN for PSNR (no pixel error)
+    int status = kExitPass;         // kExitPass, kExitWarn or kExitFail
 };
 
 // The per-pixel error --fail-percent counts, for pixel i (covered) under `metric`:

@@ -8,7 +8,9 @@ namespace pbr::diff {
 
 namespace {
 
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json number(double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 nlohmann::json optionalNumber(const std::optional<double>& v) {
     return v ? number(*v) : nlohmann::json();
@@ -26,11 +28,16 @@ std::string format(const char* pattern, double v) {
 
 const char* statusName(int status) {
     switch (status) {
-        case kExitPass: return "pass";
-        case kExitWarn: return "warn";
-        case kExitFail: return "fail";
-        case kExitSizeMismatch: return "size_mismatch";
-        default: return "unreadable";
+        case kExitPass:
+            return "pass";
+        case kExitWarn:
+            return "warn";
+        case kExitFail:
+            return "fail";
+        case kExitSizeMismatch:
+            return "size_mismatch";
+        default:
+            return "unreadable";
     }
 }
 
@@ -83,10 +90,14 @@ std::string reportText(const DiffReport& r, const DiffSettings& s) {
         text += ", exposures " + format("%.3f", r.exposures.start) + " to " +
                 format("%.3f", r.exposures.stop) + " EV in " + std::to_string(r.exposures.count);
     text += ")\n";
-    text += "over fail     " + format("%.4f", r.percentOverFail) + " % of pixels (" +
-            metricName(decidingMetric(s.metric)) + " pixel error > " +
-            format("%g", s.fail.value_or(0.0)) + ")\n";
-    text += std::string("result        ") + statusName(r.status) + "\n";
+    // An infinite fail threshold is "report only" (pbrview compare without --fail).
+    const bool reportOnly = s.fail && std::isinf(*s.fail) && !s.warn;
+    if (!reportOnly) {
+        text += "over fail     " + format("%.4f", r.percentOverFail) + " % of pixels (" +
+                metricName(decidingMetric(s.metric)) + " pixel error > " +
+                format("%g", s.fail.value_or(0.0)) + ")\n";
+        text += std::string("result        ") + statusName(r.status) + "\n";
+    }
     return text;
 }
 

@@ -21,8 +21,8 @@ const float kRedistributionPc = 0.4f;   // p_c: share of c_max mapped to [0, p_t
 const float kRedistributionPt = 0.95f;  // p_t
 
 struct Opponent {
-    Plane y, cx, cz;    // YCxCz, the space of the CSF filters
-    Plane achromatic;   // (Y + 16) / 116, i.e. Y / Y_n: the feature pipeline's input
+    Plane y, cx, cz;   // YCxCz, the space of the CSF filters
+    Plane achromatic;  // (Y + 16) / 116, i.e. Y / Y_n: the feature pipeline's input
 };
 
 Opponent toOpponent(const std::vector<glm::vec3>& rgb, int width, int height) {
@@ -46,7 +46,8 @@ std::vector<glm::vec3> filteredLab(const Opponent& o, float ppd) {
     Plane cz = filterPlane(o.cz, csfKernel(CsfChannel::BlueYellow, ppd));
     std::vector<glm::vec3> lab(y.values.size());
     for (size_t i = 0; i < lab.size(); ++i) {
-        glm::vec3 rgb = xyzToLinearRgb(ycxczToXyz(glm::vec3(y.values[i], cx.values[i], cz.values[i])));
+        glm::vec3 rgb =
+            xyzToLinearRgb(ycxczToXyz(glm::vec3(y.values[i], cx.values[i], cz.values[i])));
         rgb = glm::clamp(rgb, glm::vec3(0.0f), glm::vec3(1.0f));
         lab[i] = huntAdjust(xyzToLab(linearRgbToXyz(rgb)));
     }
@@ -97,9 +98,8 @@ std::vector<float> ldrFlipLinear(const std::vector<glm::vec3>& reference,
         float colorError =
             redistribute(std::pow(hyab(refLab[i], testLab[i]), kColorExponent), poweredMax);
         // Feature difference (eq. 9), normalised to [0, 1] by 1/sqrt(2), then raised to q_f.
-        float featureDifference =
-            std::max(std::abs(refFeatures.edge[i] - testFeatures.edge[i]),
-                     std::abs(refFeatures.point[i] - testFeatures.point[i]));
+        float featureDifference = std::max(std::abs(refFeatures.edge[i] - testFeatures.edge[i]),
+                                           std::abs(refFeatures.point[i] - testFeatures.point[i]));
         float featureError = std::pow(invSqrt2 * featureDifference, kFeatureExponent);
         // Final error (eq. 10): features sharpen the colour error by lowering its exponent.
         float e = std::pow(colorError, 1.0f - featureError);
@@ -111,12 +111,15 @@ std::vector<float> ldrFlipLinear(const std::vector<glm::vec3>& reference,
 
 // Non-finite values (a broken render) enter FLIP as 0 rather than poisoning the filters; the
 // caller counts and reports them.
-float finiteOrZero(float v) { return std::isfinite(v) ? v : 0.0f; }
+float finiteOrZero(float v) {
+    return std::isfinite(v) ? v : 0.0f;
+}
 
 std::vector<glm::vec3> clampedRgb(const Image& image) {
     std::vector<glm::vec3> rgb(image.pixels.size());
     for (size_t i = 0; i < rgb.size(); ++i)
-        for (int c = 0; c < 3; ++c) rgb[i][c] = std::clamp(finiteOrZero(image.pixels[i][c]), 0.0f, 1.0f);
+        for (int c = 0; c < 3; ++c)
+            rgb[i][c] = std::clamp(finiteOrZero(image.pixels[i][c]), 0.0f, 1.0f);
     return rgb;
 }
 
@@ -144,18 +147,21 @@ float pixelsPerDegree(float distanceM, float widthM, float resolutionX) {
     return distanceM * (resolutionX / widthM) * (shading::PI / 180.0f);
 }
 
-float defaultPixelsPerDegree() { return pixelsPerDegree(0.7f, 0.7f, 3840.0f); }
+float defaultPixelsPerDegree() {
+    return pixelsPerDegree(0.7f, 0.7f, 3840.0f);
+}
 
 std::vector<float> ldrFlip(const Image& reference, const Image& test, float ppd) {
     requireSameSize(reference, test);
-    return ldrFlipLinear(clampedRgb(reference), clampedRgb(test), reference.width,
-                         reference.height, ppd);
+    return ldrFlipLinear(clampedRgb(reference), clampedRgb(test), reference.width, reference.height,
+                         ppd);
 }
 
 float hdrFlipToneMap(float x) {
     double v = std::max(static_cast<double>(x), 0.0);
     if (!std::isfinite(v)) return 1.0f;  // inf / inf: a very bright pixel saturates
-    double t = (kTone[0] * v * v + kTone[1] * v + kTone[2]) / (kTone[3] * v * v + kTone[4] * v + kTone[5]);
+    double t =
+        (kTone[0] * v * v + kTone[1] * v + kTone[2]) / (kTone[3] * v * v + kTone[4] * v + kTone[5]);
     return static_cast<float>(std::clamp(t, 0.0, 1.0));
 }
 

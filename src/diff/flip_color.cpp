@@ -38,9 +38,13 @@ const ColorConstants& constants() {
 
 }  // namespace
 
-glm::vec3 linearRgbToXyz(glm::vec3 rgb) { return constants().rgbToXyz * rgb; }
+glm::vec3 linearRgbToXyz(glm::vec3 rgb) {
+    return constants().rgbToXyz * rgb;
+}
 
-glm::vec3 xyzToLinearRgb(glm::vec3 xyz) { return constants().xyzToRgb * xyz; }
+glm::vec3 xyzToLinearRgb(glm::vec3 xyz) {
+    return constants().xyzToRgb * xyz;
+}
 
 glm::vec3 xyzToYcxcz(glm::vec3 xyz) {
     glm::vec3 n = xyz * constants().invWhite;

@@ -96,7 +96,8 @@ std::vector<SeparableKernel> csfKernel(CsfChannel channel, float pixelsPerDegree
             k.vertical.push_back(g);
             sum += g;
         }
-        // exp(-pi^2 (dx^2 + dy^2) / b) = g(dx) g(dy); the weight a sqrt(pi / b) rides on one factor.
+        // exp(-pi^2 (dx^2 + dy^2) / b) = g(dx) g(dy); the weight a sqrt(pi / b) rides on one
+        // factor.
         float weight = a * std::sqrt(pi / b);
         k.horizontal = k.vertical;
         for (float& g : k.horizontal) g *= weight;

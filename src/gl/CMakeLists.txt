@@ -14,3 +14,4 @@ add_library(pbr_gl STATIC
     window_context.cpp)
 target_include_directories(pbr_gl PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(pbr_gl PUBLIC pbr_core glad glm::glm PRIVATE PkgConfig::GLFW3 ${CMAKE_DL_LIBS})
+target_compile_options(pbr_gl PRIVATE ${PBR_SHARED_WARNINGS})

@@ -5,6 +5,7 @@ add_library(pbr_ibl STATIC
     lut_cpu.cpp
     lut_gpu.cpp
     ms_texture.cpp
+    irradiance_sh.cpp
     readback.cpp)
 target_include_directories(pbr_ibl PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(pbr_ibl PUBLIC pbr_gl pbr_core)

@@ -42,6 +42,12 @@ void drawFaces(GLuint fbo, GLuint cube, int level, int size, const gl::Program& 
 
 }  // namespace
 
+float prefilterLevelRoughness(int level, int levels) {
+    if (levels < 2) return 0.0f;
+    float t = static_cast<float>(level) / static_cast<float>(levels - 1);
+    return t * t;
+}
+
 IblBaker::IblBaker()
     : toCube_({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
                {GL_FRAGMENT_SHADER, "ibl/equirect_to_cube.frag"}}),
@@ -98,7 +104,7 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     glTextureParameteri(maps.cube.id(), GL_TEXTURE_CUBE_MAP_SEAMLESS, GL_TRUE);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 
-    // 2. Prefiltered specular mips: roughness i / (levels - 1) at level i.
+    // 2. Prefiltered specular mips: level i at prefilterLevelRoughness(i).
     maps.prefiltered = cubeTexture(settings.prefilterSize, maps.prefilterLevels);
     prefilter_.use();
     prefilter_.set("uEnvCube", 0);
@@ -106,11 +112,21 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     prefilter_.set("uSourceSize", static_cast<float>(settings.cubeSize));
     prefilter_.set("uSourceMaxLod", static_cast<float>(cubeLevels - 1));
     for (int level = 0; level < maps.prefilterLevels; ++level) {
-        float roughness = maps.prefilterLevels > 1
-                              ? static_cast<float>(level) / static_cast<float>(maps.prefilterLevels - 1)
-                              : 0.0f;
+        float roughness = prefilterLevelRoughness(level, maps.prefilterLevels);
         prefilter_.set("uPerceptualRoughness", roughness);
-        prefilter_.set("uSampleCount", settings.prefilterSamples);
+        // Krivanek & Colbert's +1 lod bias (their box-filtered mip chain).
+        prefilter_.set("uLodBias", 1.0f);
+        // Lobes at least as wide as roughness exactRoughness are summed over a 32^2 mip.
+        bool exact = roughness >= settings.prefilterExactRoughness;
+        int sourceLevel = 0;
+        while ((settings.cubeSize >> sourceLevel) > settings.irradianceSourceSize) ++sourceLevel;
+        prefilter_.set("uExactSourceSize", exact ? std::max(1, settings.cubeSize >> sourceLevel) : 0);
+        prefilter_.set("uExactSourceLevel", sourceLevel);
+        // Each level has a quarter of the texels of the one above, so four times the samples
+        // keep every level's cost equal; more samples let FIS read finer source mips (less
+        // over-blur of small bright lights, the bias of Krivanek & Colbert's filter).
+        int samples = settings.prefilterSamples << std::min(2 * std::max(level - 1, 0), 16);
+        prefilter_.set("uSampleCount", std::min(samples, settings.prefilterMaxSamples));
         drawFaces(fbo.id(), maps.prefiltered.id(), level, std::max(1, settings.prefilterSize >> level),
                   prefilter_);
     }
@@ -119,9 +135,11 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     maps.irradiance = cubeTexture(settings.irradianceSize, 1);
     irradiance_.use();
     irradiance_.set("uEnvCube", 0);
-    irradiance_.set("uSourceSize", static_cast<float>(settings.cubeSize));
-    irradiance_.set("uSourceMaxLod", static_cast<float>(cubeLevels - 1));
-    irradiance_.set("uSampleCount", settings.irradianceSamples);
+    // The mip whose face is irradianceSourceSize (or the base level of a smaller cube).
+    int sourceLevel = 0;
+    while ((settings.cubeSize >> sourceLevel) > settings.irradianceSourceSize) ++sourceLevel;
+    irradiance_.set("uSourceLevel", sourceLevel);
+    irradiance_.set("uSourceSize", std::max(1, settings.cubeSize >> sourceLevel));
     drawFaces(fbo.id(), maps.irradiance.id(), 0, settings.irradianceSize, irradiance_);
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -11,15 +11,25 @@ namespace pbr::ibl {
 
 // Sizes chosen for llvmpipe on 2 cores (bench raster measures them): the 1k x 512 environments
 // have 0.35 degree texels, matched by a 256^2 cube face; the prefiltered chain starts at 128^2
-// (roughness 0, the mirror) and halves to 4^2 (roughness 1); FIS keeps 64 samples smooth.
+// (roughness 0, the mirror) and halves to 4^2 (roughness 1).
 struct IblSettings {
     int cubeSize = 256;
     int prefilterSize = 128;
-    int prefilterLevels = 6;  // roughness of level i = i / (levels - 1)
-    int prefilterSamples = 64;
+    int prefilterLevels = 6;  // roughness of level i: prefilterLevelRoughness
+    int prefilterSamples = 512;  // at level 1; x4 per level below
+    int prefilterMaxSamples = 2048;
+    // Levels of at least this roughness are integrated exactly over the irradianceSourceSize
+    // mip (prefilter.frag); the narrower ones by filtered importance sampling.
+    float prefilterExactRoughness = 0.3f;
     int irradianceSize = 16;
-    int irradianceSamples = 256;
+    // Irradiance sums every texel of the cube mip of this face size (irradiance.frag); a 32^2 mip
+    // has 3.6 degree texels, far below the cosine kernel's width.
+    int irradianceSourceSize = 32;
 };
+
+// Perceptual roughness of prefiltered level `level` of `levels`: (level / (levels - 1))^2, the
+// inverse of ibl_shading.glsl's lod = sqrt(roughness) (levels - 1).
+float prefilterLevelRoughness(int level, int levels);
 
 struct EnvironmentMaps {
     int width = 0, height = 0;  // the equirect's size

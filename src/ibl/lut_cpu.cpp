@@ -17,9 +17,9 @@ CpuLuts computeLutsCpu(const LutSettings& settings) {
     luts.dfg.resize(static_cast<size_t>(n * n));
     luts.coat.resize(static_cast<size_t>(n * n));
     for (int j = 0; j < n; ++j) {
-        float y = (static_cast<float>(j) + 0.5f) / static_cast<float>(n);
+        float y = shading::lutRoughness(j, n);
         for (int i = 0; i < n; ++i) {
-            float x = (static_cast<float>(i) + 0.5f) / static_cast<float>(n);
+            float x = shading::lutNoV(i, n);
             glm::vec2 dfg = shading::integrateDfg(x, y, settings.samples);
             glm::vec3 diffuse = shading::integrateDiffuseAlbedos(x, y, settings.samples);
             size_t k = static_cast<size_t>(j * n + i);

@@ -37,7 +37,7 @@ GpuLuts computeLutsGpu(const LutSettings& settings, GLuint msTable) {
     glDisable(GL_BLEND);
     glViewport(0, 0, settings.size, settings.size);
     program.use();
-    program.set("uSize", static_cast<float>(settings.size));
+    program.set("uSize", settings.size);
     program.set("uSampleCount", settings.samples);
     program.set("uMsTable", 0);
     glBindTextureUnit(0, msTable);

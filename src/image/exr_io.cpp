@@ -3,7 +3,9 @@
 #include <exception>
 #include <string>
 #include <thread>
+#include <vector>
 
+#include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
@@ -18,7 +20,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int exrThreads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+int exrThreads() {
+    return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 }  // namespace
 
@@ -32,8 +36,8 @@ Image readExr(const fs::path& path) {
                     glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
 
         const Imf::ChannelList& channels = file.header().channels();
-        const bool hasRgb = channels.findChannel("R") || channels.findChannel("G") ||
-                            channels.findChannel("B");
+        const bool hasRgb =
+            channels.findChannel("R") || channels.findChannel("G") || channels.findChannel("B");
         const bool hasLuminance = channels.findChannel("Y") != nullptr;
         if (!hasRgb && !hasLuminance) {
             std::string names;
@@ -75,20 +79,32 @@ Image readExr(const fs::path& path) {
     }
 }
 
-void writeExrFile(const Image& image, const fs::path& path) {
+void writeExrFile(const Image& image, const fs::path& path, bool half) {
     Imf::Header header(image.width, image.height);
     // ZIP: lossless, widely supported, and a fraction of the size of uncompressed float.
     header.compression() = Imf::ZIP_COMPRESSION;
     const char* names[4] = {"R", "G", "B", "A"};
-    for (const char* name : names) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+    const Imf::PixelType fileType = half ? Imf::HALF : Imf::FLOAT;
+    for (const char* name : names) header.channels().insert(name, Imf::Channel(fileType));
 
-    constexpr size_t xStride = sizeof(glm::vec4);
+    // OpenEXR converts pixel types only when reading, so half output needs a half frame buffer
+    // (Imath's float -> half conversion rounds to nearest).
+    std::vector<Imath::half> halves;
+    if (half) {
+        halves.reserve(image.pixels.size() * 4);
+        for (const glm::vec4& p : image.pixels)
+            for (int c = 0; c < 4; ++c) halves.emplace_back(p[c]);
+    }
+    const size_t channelSize = half ? sizeof(Imath::half) : sizeof(float);
+    const size_t xStride = 4 * channelSize;
     const size_t yStride = xStride * static_cast<size_t>(image.width);
     // OpenEXR's slices take non-const pointers even for writing; the data is only read.
-    auto* base = const_cast<char*>(reinterpret_cast<const char*>(image.pixels.data()));
+    auto* base = half ? reinterpret_cast<char*>(halves.data())
+                      : const_cast<char*>(reinterpret_cast<const char*>(image.pixels.data()));
     Imf::FrameBuffer frame;
     for (int c = 0; c < 4; ++c) {
-        frame.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xStride, yStride));
+        frame.insert(names[c], Imf::Slice(fileType, base + static_cast<size_t>(c) * channelSize,
+                                          xStride, yStride));
     }
     Imf::OutputFile file(path.c_str(), header, exrThreads());
     file.setFrameBuffer(frame);

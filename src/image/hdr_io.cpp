@@ -62,9 +62,11 @@ void readScanline(Reader& in, int row, int width, unsigned char* out) {
                 int count = in.next(row);
                 bool run = count > 128;
                 if (run) count -= 128;
-                if (count == 0 || x + count > width) in.fail("bad run at row " + std::to_string(row));
+                if (count == 0 || x + count > width)
+                    in.fail("bad run at row " + std::to_string(row));
                 unsigned char value = run ? in.next(row) : 0;
-                for (int i = 0; i < count; ++i, ++x) out[4 * x + channel] = run ? value : in.next(row);
+                for (int i = 0; i < count; ++i, ++x)
+                    out[4 * x + channel] = run ? value : in.next(row);
             }
         }
         return;

@@ -82,9 +82,11 @@ Image loadImage(const fs::path& path) {
                 ": not a PNG, Radiance HDR or OpenEXR file (unrecognised header)");
 }
 
-void saveExr(const Image& image, const fs::path& path) {
+void saveExr(const Image& image, const fs::path& path, ExrPrecision precision) {
     detail::checkWritable(image, path);
-    detail::atomicWrite(path, [&](const fs::path& temp) { detail::writeExrFile(image, temp); });
+    detail::atomicWrite(path, [&](const fs::path& temp) {
+        detail::writeExrFile(image, temp, precision == ExrPrecision::Half);
+    });
 }
 
 void savePng(const Image& image, const fs::path& path, float exposureEv, int tonemap) {

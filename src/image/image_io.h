@@ -14,8 +14,11 @@ namespace pbr {
 // and .exr (OpenEXR, any compression: ZIP, PIZ, DWAA/DWAB, ...). Alpha defaults to 1.
 Image loadImage(const std::filesystem::path& path);
 
-// Linear EXR, RGBA float (alpha = coverage).
-void saveExr(const Image& image, const std::filesystem::path& path);
+// Linear EXR, RGBA (alpha = coverage), ZIP-compressed. Float by default; Half keeps 11
+// significant bits (relative error <= 2^-11) at half the size, enough for committed references.
+enum class ExrPrecision { Float, Half };
+void saveExr(const Image& image, const std::filesystem::path& path,
+             ExrPrecision precision = ExrPrecision::Float);
 
 // 8-bit sRGB PNG of the linear image: exposure (EV), tone map (shared tonemap.glsl) and sRGB
 // encode; alpha is written as coverage.

@@ -35,7 +35,7 @@ Image decodeHdr(const std::filesystem::path& path, const std::vector<unsigned ch
 Image readExr(const std::filesystem::path& path);
 void writePngFile(const Image& image, const std::filesystem::path& path, float exposureEv,
                   int tonemap);
-void writeExrFile(const Image& image, const std::filesystem::path& path);
+void writeExrFile(const Image& image, const std::filesystem::path& path, bool half);
 
 // Throws pbr::Error naming path if the image's size and pixel count disagree or are absurd.
 void checkWritable(const Image& image, const std::filesystem::path& path);

@@ -14,7 +14,29 @@ namespace pbr::detail {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// The size the IHDR chunk claims (PNG spec 11.2.2: it is the first chunk, width and height are
+// 4-byte big-endian at file offsets 16 and 20), read before stb so that an absurd size gets our
+// own message: stbi_info_from_memory reports "unknown image type" for it once every format has
+// refused, which hides the reason.
+void checkPngHeaderSize(const fs::path& path, const std::vector<unsigned char>& bytes) {
+    static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a};
+    if (bytes.size() < 24 || !std::equal(kSignature, kSignature + 8, bytes.begin()) ||
+        !std::equal(bytes.begin() + 12, bytes.begin() + 16, "IHDR")) {
+        throw Error(quoted(path) + ": corrupt PNG (no PNG signature and IHDR chunk)");
+    }
+    auto bigEndian = [&](size_t offset) {
+        return (int64_t{bytes[offset]} << 24) | (int64_t{bytes[offset + 1]} << 16) |
+               (int64_t{bytes[offset + 2]} << 8) | int64_t{bytes[offset + 3]};
+    };
+    checkImageSize(path, bigEndian(16), bigEndian(20));
+}
+
+}  // namespace
+
 Image decodePng(const fs::path& path, const std::vector<unsigned char>& bytes) {
+    checkPngHeaderSize(path, bytes);
     const auto* data = bytes.data();
     const int length = static_cast<int>(bytes.size());
     int width = 0, height = 0, channels = 0;
@@ -71,8 +93,7 @@ void writePngFile(const Image& image, const fs::path& path, float exposureEv, in
         rgba[4 * i + 2] = quantize(display.z);
         rgba[4 * i + 3] = quantize(px.w);
     }
-    if (!stbi_write_png(path.c_str(), image.width, image.height, 4, rgba.data(),
-                        image.width * 4)) {
+    if (!stbi_write_png(path.c_str(), image.width, image.height, 4, rgba.data(), image.width * 4)) {
         throw Error("stb_image_write could not write the PNG data");
     }
 }

@@ -2,3 +2,4 @@
 add_library(pbr_raster STATIC renderer.cpp)
 target_include_directories(pbr_raster PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(pbr_raster PUBLIC pbr_ibl pbr_gl pbr_image pbr_core)
+target_compile_options(pbr_raster PRIVATE ${PBR_SHARED_WARNINGS})

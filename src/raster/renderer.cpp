@@ -122,7 +122,8 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     background_.use();
     background_.set("uEquirect", static_cast<int>(kEquirect));
     background_.set("uPrefiltered", static_cast<int>(kPrefiltered));
-    background_.set("uBlurLod", kBlurRoughness * static_cast<float>(environment_.prefilterLevels - 1));
+    background_.set("uBlurLod", std::sqrt(kBlurRoughness) *
+                                    static_cast<float>(environment_.prefilterLevels - 1));
     background_.set("uEnvRotation", rotation);
     background_.set("uMode", static_cast<int>(scene.view.background.kind));
     background_.set("uColor", scene.view.background.color);

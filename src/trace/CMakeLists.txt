@@ -14,4 +14,6 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/src/image/CMakeLists.txt" AND
     target_link_libraries(pbr_trace PUBLIC pbr_image)
 endif()
 target_link_libraries(pbr_trace PUBLIC pbr_core embree Threads::Threads)
-target_compile_options(pbr_trace PRIVATE ${PBR_SHARED_WARNINGS})
+# -fno-math-errno: sqrt, log and friends never set errno here, so the compiler may inline them
+# (sqrtss without the libm call for negative arguments); results are unchanged.
+target_compile_options(pbr_trace PRIVATE ${PBR_SHARED_WARNINGS} -fno-math-errno)

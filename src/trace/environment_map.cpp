@@ -20,6 +20,8 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
     : width_(equirect.width), height_(equirect.height) {
     if (width_ < 1 || height_ < 1 || equirect.pixels.size() != size_t(width_) * size_t(height_))
         throw Error("environment: the image is empty");
+    if (width_ > 0xFFFF || height_ > 0xFFFF)
+        throw Error("environment: the image is larger than 65535 texels on a side");
     const size_t n = size_t(width_) * size_t(height_);
     texels_.resize(n);
     for (size_t i = 0; i < n; ++i) {
@@ -49,16 +51,21 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
         float sinTheta = std::sin((float(y) + 0.5f) / float(height_) * shading::PI);
         for (int x = 0; x < width_; ++x) {
             auto at = [&](int yy) { return rowFiltered[size_t(yy) * size_t(width_) + size_t(x)]; };
-            double w = double(kSideWeight * (at(yu) + at(yd)) + kCentreWeight * at(y)) * double(sinTheta);
+            double w =
+                double(kSideWeight * (at(yu) + at(yd)) + kCentreWeight * at(y)) * double(sinTheta);
             weight[size_t(y) * size_t(width_) + size_t(x)] = w;
             total += w;
         }
     }
     pdfUv_.assign(n, 0.0f);
-    aliasProbability_.assign(n, 1.0f);
-    alias_.resize(n);
-    for (size_t i = 0; i < n; ++i) alias_[i] = uint32_t(i);
-    if (!(total > 0.0)) return;  // a black map: sample() reports pdf 0, pdf() returns 0
+    std::vector<float> aliasProbability(n, 1.0f);
+    std::vector<uint32_t> alias(n);
+    for (size_t i = 0; i < n; ++i) alias[i] = uint32_t(i);
+    if (!(total > 0.0)) {
+        // A black map: sample() reports pdf 0, pdf() returns 0.
+        packAliasTable(aliasProbability, alias);
+        return;
+    }
     // The texel's probability is w / total; per unit uv area it is that times W H.
     for (size_t i = 0; i < n; ++i) pdfUv_[i] = float(weight[i] / total * double(n));
     // Vose's alias table: scaled probabilities n p_i, split into small (< 1) and large.
@@ -72,8 +79,8 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
         uint32_t s = small.back();
         small.pop_back();
         uint32_t l = large.back();
-        aliasProbability_[s] = float(scaled[s]);
-        alias_[s] = l;
+        aliasProbability[s] = float(scaled[s]);
+        alias[s] = l;
         scaled[l] = (scaled[l] + scaled[s]) - 1.0;
         if (scaled[l] < 1.0) {
             large.pop_back();
@@ -81,8 +88,25 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
         }
     }
     // Left-overs are 1 up to rounding.
-    for (uint32_t i : large) aliasProbability_[i] = 1.0f;
-    for (uint32_t i : small) aliasProbability_[i] = 1.0f;
+    for (uint32_t i : large) aliasProbability[i] = 1.0f;
+    for (uint32_t i : small) aliasProbability[i] = 1.0f;
+    packAliasTable(aliasProbability, alias);
+}
+
+void EnvironmentMap::packAliasTable(const std::vector<float>& probability,
+                                    const std::vector<uint32_t>& alias) {
+    auto texel = [this](uint32_t i) {
+        return (i % uint32_t(width_)) | ((i / uint32_t(width_)) << 16);
+    };
+    aliasTable_.resize(probability.size());
+    for (size_t i = 0; i < probability.size(); ++i) {
+        AliasEntry& e = aliasTable_[i];
+        e.probability = probability[i];
+        e.pdfUv[0] = pdfUv_[i];
+        e.pdfUv[1] = pdfUv_[alias[i]];
+        e.texel[0] = texel(uint32_t(i));
+        e.texel[1] = texel(alias[i]);
+    }
 }
 
 glm::vec3 EnvironmentMap::lookupUv(glm::vec2 uv) const {
@@ -90,9 +114,14 @@ glm::vec3 EnvironmentMap::lookupUv(glm::vec2 uv) const {
     float fy = uv.y * float(height_) - 0.5f;
     float x0f = std::floor(fx);
     float tx = fx - x0f;
-    // Wrap in u (any number of periods), clamp in v.
-    int x0 = int(x0f) % width_;
+    // Wrap in u (any number of periods), clamp in v. Directions give u in [0, 1], so x0 is in
+    // [-1, W - 1] and one compare does; the integer division only serves other uv.
+    int x0 = int(x0f);
     if (x0 < 0) x0 += width_;
+    if (x0 < 0 || x0 >= width_) {
+        x0 = int(x0f) % width_;
+        if (x0 < 0) x0 += width_;
+    }
     int x1 = x0 + 1 == width_ ? 0 : x0 + 1;
     fy = glm::clamp(fy, 0.0f, float(height_ - 1));
     int y0 = int(fy);
@@ -111,12 +140,12 @@ glm::vec3 EnvironmentMap::lookup(glm::vec3 direction) const {
 
 EnvironmentSample EnvironmentMap::sample(uint32_t bits, float uAlias, float uX, float uY) const {
     EnvironmentSample s;
-    const uint32_t n = uint32_t(texels_.size());
-    uint32_t i = uint32_t((uint64_t(bits) * n) >> 32);
-    if (uAlias >= aliasProbability_[i]) i = alias_[i];
-    float pdfUv = pdfUv_[i];
-    int x = int(i % uint32_t(width_));
-    int y = int(i / uint32_t(width_));
+    const uint32_t n = uint32_t(aliasTable_.size());
+    const AliasEntry& entry = aliasTable_[(uint64_t(bits) * n) >> 32];
+    const int pick = uAlias >= entry.probability ? 1 : 0;
+    float pdfUv = entry.pdfUv[pick];
+    int x = int(entry.texel[pick] & 0xFFFFu);
+    int y = int(entry.texel[pick] >> 16);
     glm::vec2 uv((float(x) + uX) / float(width_), (float(y) + uY) / float(height_));
     float jacobian = shading::equirectSolidAngleDensity(uv.y);
     s.direction = shading::equirectDirectionFromUv(uv);
@@ -130,13 +159,21 @@ EnvironmentSample EnvironmentMap::sample(uint32_t bits, float uAlias, float uX, 
     return s;
 }
 
-float EnvironmentMap::pdf(glm::vec3 direction) const {
-    glm::vec2 uv = shading::equirectUvFromDirection(direction);
+float EnvironmentMap::pdfUv(glm::vec2 uv) const {
     int x = glm::clamp(int(uv.x * float(width_)), 0, width_ - 1);
     int y = glm::clamp(int(uv.y * float(height_)), 0, height_ - 1);
     float jacobian = shading::equirectSolidAngleDensity(uv.y);
     if (!(jacobian > 0.0f)) return 0.0f;
     return pdfUv_[size_t(y) * size_t(width_) + size_t(x)] / jacobian;
+}
+
+float EnvironmentMap::pdf(glm::vec3 direction) const {
+    return pdfUv(shading::equirectUvFromDirection(direction));
+}
+
+EnvironmentLookup EnvironmentMap::lookupWithPdf(glm::vec3 direction) const {
+    glm::vec2 uv = shading::equirectUvFromDirection(direction);
+    return EnvironmentLookup{lookupUv(uv), pdfUv(uv)};
 }
 
 }  // namespace pbr::trace

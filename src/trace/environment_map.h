@@ -33,8 +33,13 @@ struct EnvironmentSample {
     float pdf;  // per unit solid angle; 0 = no sample (a black map)
 };
 
+struct EnvironmentLookup {
+    glm::vec3 radiance;
+    float pdf;  // of sample(), per unit solid angle
+};
+
 class EnvironmentMap {
-public:
+  public:
     // Copies the rgb of `equirect` (negative and non-finite texels become 0). Throws pbr::Error
     // for an empty image.
     explicit EnvironmentMap(const Image& equirect);
@@ -50,14 +55,27 @@ public:
     // three uniforms in [0, 1) (alias test, position in the texel).
     EnvironmentSample sample(uint32_t bits, float uAlias, float uX, float uY) const;
     float pdf(glm::vec3 direction) const;
+    // lookup() and pdf() of one direction at once (one equirect mapping).
+    EnvironmentLookup lookupWithPdf(glm::vec3 direction) const;
 
-private:
+  private:
+    float pdfUv(glm::vec2 uv) const;  // per unit solid angle, at equirect uv
+
     int width_;
     int height_;
     std::vector<glm::vec3> texels_;
     std::vector<float> pdfUv_;  // per texel: density per unit uv area
-    std::vector<float> aliasProbability_;
-    std::vector<uint32_t> alias_;
+    // Walker's alias table as sample() reads it, packed so that one draw touches one entry
+    // (one cache line, where separate probability, alias and density arrays cost three misses): the
+    // texel's own and its alias's density and position (x | y << 16; sides are at most
+    // kMaxImageSide = 16384).
+    struct AliasEntry {
+        float probability;
+        float pdfUv[2];
+        uint32_t texel[2];
+    };
+    std::vector<AliasEntry> aliasTable_;
+    void packAliasTable(const std::vector<float>& probability, const std::vector<uint32_t>& alias);
 };
 
 }  // namespace pbr::trace

@@ -46,7 +46,7 @@ struct SphereGeometry {
 // barycentric interpolation of the vertex normals, renormalised (as the rasterizer's varyings);
 // tangents likewise, then Gram-Schmidt against the shading normal.
 class MeshGeometry {
-public:
+  public:
     explicit MeshGeometry(const Mesh& mesh);  // throws pbr::Error for an empty/invalid mesh
     ~MeshGeometry();
     MeshGeometry(const MeshGeometry&) = delete;
@@ -57,7 +57,7 @@ public:
     SurfaceFrame frame(const Ray& ray, const RayHit& hit) const;
     float epsilon() const { return epsilon_; }
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
     Mesh mesh_;

@@ -119,8 +119,8 @@ SurfaceFrame MeshGeometry::frame(const Ray& ray, const RayHit& hit) const {
     SurfaceFrame f;
     // The barycentric point, not origin + t dir: it lies on the triangle's plane to rounding.
     f.position = w0 * p0 + hit.u * p1 + hit.v * p2;
-    glm::vec3 n = w0 * mesh_.normals[tri[0]] + hit.u * mesh_.normals[tri[1]] +
-                  hit.v * mesh_.normals[tri[2]];
+    glm::vec3 n =
+        w0 * mesh_.normals[tri[0]] + hit.u * mesh_.normals[tri[1]] + hit.v * mesh_.normals[tri[2]];
     glm::vec3 ng = glm::cross(p1 - p0, p2 - p0);
     float ngLen = glm::length(ng);
     ng = ngLen > 0.0f ? ng / ngLen : -ray.direction;

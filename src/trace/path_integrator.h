@@ -11,10 +11,10 @@
 
 #include <cmath>
 
-#include "core/rng.h"
 #include "core/shading.h"
 #include "trace/environment_map.h"
 #include "trace/geometry.h"
+#include "trace/path_sampler.h"
 #include "trace/trace_options.h"
 
 namespace pbr::trace {
@@ -25,13 +25,28 @@ struct PathResult {
 };
 
 // The environment in world space: the map turned by the scene's rotation (rotateY, equirect.glsl).
+// rotateY is linear, so its matrix (columns = rotateY of the basis vectors) applies the same
+// rotation without a cos and a sin per direction.
 struct EnvironmentLight {
     const EnvironmentMap* map;
-    float rotationRadians;
+    glm::mat3 worldToMap;
+    glm::mat3 mapToWorld;
 
-    glm::vec3 toMap(glm::vec3 world) const { return shading::rotateY(world, -rotationRadians); }
-    glm::vec3 radiance(glm::vec3 world) const { return map->lookup(toMap(world)); }
-    float pdf(glm::vec3 world) const { return map->pdf(toMap(world)); }
+    EnvironmentLight(const EnvironmentMap* environmentMap, float rotationRadians)
+        : map(environmentMap),
+          worldToMap(rotation(-rotationRadians)),
+          mapToWorld(rotation(rotationRadians)) {}
+    static glm::mat3 rotation(float angle) {
+        return glm::mat3(shading::rotateY(glm::vec3(1.0f, 0.0f, 0.0f), angle),
+                         shading::rotateY(glm::vec3(0.0f, 1.0f, 0.0f), angle),
+                         shading::rotateY(glm::vec3(0.0f, 0.0f, 1.0f), angle));
+    }
+
+    glm::vec3 radiance(glm::vec3 world) const { return map->lookup(worldToMap * world); }
+    // Radiance and density of one direction, sharing its equirect coordinates.
+    EnvironmentLookup radianceAndPdf(glm::vec3 world) const {
+        return map->lookupWithPdf(worldToMap * world);
+    }
 };
 
 // Power heuristic with beta = 2 (Veach 1997, eq. 9.13) for one sample of each strategy.
@@ -66,8 +81,16 @@ struct PathIntegrator {
         return Ray{f.position + (side * geometry->epsilon()) * f.geometricNormal, direction};
     }
 
+    static SurfaceFrame facetFrame(SurfaceFrame f) {
+        f.normal = f.geometricNormal;
+        glm::vec3 t = f.tangent - f.normal * glm::dot(f.normal, f.tangent);
+        float len2 = glm::dot(t, t);
+        f.tangent = len2 > 1e-12f ? t / std::sqrt(len2) : shading::orthonormalTangent(f.normal);
+        return f;
+    }
+
     // `ray` has already been found to hit at `hit`; returns the radiance it carries back.
-    glm::vec3 radiance(Ray ray, RayHit hit, Pcg32& rng) const {
+    glm::vec3 radiance(Ray ray, RayHit hit, PathSampler& sampler) const {
         constexpr float kInfinity = std::numeric_limits<float>::infinity();
         glm::vec3 L(0.0f);
         glm::vec3 beta(1.0f);
@@ -75,6 +98,14 @@ struct PathIntegrator {
         float bsdfPdf = 0.0f;  // density of the BSDF sample that produced `ray`
         for (int depth = 0;; ++depth) {
             SurfaceFrame surface = geometry->frame(ray, hit);
+            // Where the interpolated shading normal and the facet disagree about the side the
+            // ray arrives from (silhouettes of coarse meshes), the facet's normal shades: else a
+            // ray from outside would count as inside the glass, or an opaque surface would
+            // scatter into the object (shading normals conserve neither energy nor sides,
+            // Veach 1997 sec. 5.3). The analytic sphere never takes this branch.
+            if ((glm::dot(ray.direction, surface.geometricNormal) < 0.0f) !=
+                (glm::dot(ray.direction, surface.normal) < 0.0f))
+                surface = facetFrame(surface);
             LocalFrame frame{surface.tangent, glm::cross(surface.normal, surface.tangent),
                              surface.normal};
             glm::vec3 wo = frame.toLocal(-ray.direction);
@@ -88,17 +119,20 @@ struct PathIntegrator {
 
             // Next-event estimation: one environment sample, shadow-tested.
             if (strategy != Strategy::BsdfOnly) {
-                EnvironmentSample ls = environment.map->sample(rng.nextUint(), rng.nextFloat(),
-                                                               rng.nextFloat(), rng.nextFloat());
+                glm::uvec2 choice = sampler.next2DBits();
+                glm::vec2 position = sampler.next2D();
+                EnvironmentSample ls = environment.map->sample(choice.x, sobol::toFloat(choice.y),
+                                                               position.x, position.y);
                 if (ls.pdf > 0.0f) {
-                    glm::vec3 wiWorld = shading::rotateY(ls.direction, environment.rotationRadians);
+                    glm::vec3 wiWorld = environment.mapToWorld * ls.direction;
                     glm::vec3 wi = frame.toLocal(wiWorld);
                     glm::vec3 f = shading::evalBsdf(bsdf, wo, wi);
                     if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) {
                         if (!geometry->occluded(spawn(surface, wiWorld), kInfinity)) {
-                            float weight = strategy == Strategy::Mis
-                                               ? powerHeuristic(ls.pdf, shading::pdfBsdf(bsdf, wo, wi))
-                                               : 1.0f;
+                            float weight =
+                                strategy == Strategy::Mis
+                                    ? powerHeuristic(ls.pdf, shading::pdfBsdf(bsdf, wo, wi))
+                                    : 1.0f;
                             L += beta * f * (std::abs(wi.z) * weight / ls.pdf) * ls.radiance;
                         }
                     }
@@ -106,7 +140,9 @@ struct PathIntegrator {
             }
 
             // Continue the path by BSDF sampling.
-            glm::vec3 u(rng.nextFloat(), rng.nextFloat(), rng.nextFloat());
+            float uLobe = sampler.next1D();
+            glm::vec2 uDirection = sampler.next2D();
+            glm::vec3 u(uLobe, uDirection.x, uDirection.y);
             shading::BsdfSample bs = shading::sampleBsdf(bsdf, wo, u);
             if (!(bs.pdf > 0.0f)) break;
             glm::vec3 throughput = bs.f * (std::abs(bs.wi.z) / bs.pdf);
@@ -114,19 +150,18 @@ struct PathIntegrator {
             beta *= throughput;
             // A refraction changes radiance by 1 / eta'^2; roulette on the eta-free throughput
             // (pbrt-v4's etaScale) so that paths inside glass are not killed for it.
-            if (wo.z * bs.wi.z < 0.0f) etaScale *= wo.z > 0.0f ? bsdf.eta * bsdf.eta
-                                                               : 1.0f / (bsdf.eta * bsdf.eta);
+            if (wo.z * bs.wi.z < 0.0f)
+                etaScale *= wo.z > 0.0f ? bsdf.eta * bsdf.eta : 1.0f / (bsdf.eta * bsdf.eta);
             bsdfPdf = bs.pdf;
             glm::vec3 wiWorld = frame.toWorld(bs.wi);
             ray = spawn(surface, glm::normalize(wiWorld));
 
             if (!geometry->intersect(ray, kInfinity, hit)) {
-                if (strategy != Strategy::LightOnly) {
-                    glm::vec3 Le = environment.radiance(ray.direction);
-                    float weight = strategy == Strategy::Mis
-                                       ? powerHeuristic(bsdfPdf, environment.pdf(ray.direction))
-                                       : 1.0f;
-                    L += beta * Le * weight;
+                if (strategy == Strategy::Mis) {
+                    EnvironmentLookup le = environment.radianceAndPdf(ray.direction);
+                    L += beta * le.radiance * powerHeuristic(bsdfPdf, le.pdf);
+                } else if (strategy == Strategy::BsdfOnly) {
+                    L += beta * environment.radiance(ray.direction);
                 }
                 break;
             }
@@ -136,7 +171,7 @@ struct PathIntegrator {
                 float rrBeta = shading::maxComponent(beta) * etaScale;
                 if (rrBeta < 1.0f) {
                     float q = glm::max(0.0f, 1.0f - rrBeta);
-                    if (rng.nextFloat() < q) break;
+                    if (sampler.nextIndependent() < q) break;
                     beta /= 1.0f - q;
                 }
             }

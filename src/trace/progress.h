@@ -6,18 +6,20 @@
 namespace pbr::trace {
 
 class ProgressBar {
-public:
+  public:
     // enabled = false makes every call a no-op (tests, pipes).
-    ProgressBar(bool enabled, int total);
+    // timeLimitSeconds > 0 caps the ETA at the time the render is allowed to take.
+    ProgressBar(bool enabled, int total, double timeLimitSeconds = 0.0);
     void update(int done);
     void finish(int done);
 
     // True when stderr is a terminal (the default of `pbrview trace`; --progress forces it).
     static bool stderrIsTerminal();
 
-private:
+  private:
     bool enabled_;
     int total_;
+    double timeLimit_;
     std::chrono::steady_clock::time_point start_;
 };
 

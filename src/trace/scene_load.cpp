@@ -1,5 +1,6 @@
 // The parts of the tracer that load a Scene's inputs by name (environment, model) and the
 // one-shot render with its time limit and progress bar.
+#include <algorithm>
 #include <chrono>
 
 #include "core/mesh.h"
@@ -29,7 +30,7 @@ Image renderTrace(const Scene& scene, const TraceOptions& options) {
     ProgressiveTracer tracer(options);
     tracer.reset(scene);
     const int total = options.spp > 0 ? options.spp : 1;
-    ProgressBar progress(options.progress, total);
+    ProgressBar progress(options.progress, total, options.timeLimitSeconds);
     auto start = std::chrono::steady_clock::now();
     auto elapsed = [&]() {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -41,6 +42,13 @@ Image renderTrace(const Scene& scene, const TraceOptions& options) {
     progress.update(0);
     while (tracer.samplesPerPixel() < total) {
         int n = std::min({pass, maxPass, total - tracer.samplesPerPixel()});
+        if (options.timeLimitSeconds > 0.0 && tracer.samplesPerPixel() > 0) {
+            // With a limit, a pass only as long as the time left (at the rate so far), so the
+            // render ends within about one sample per pixel of the limit.
+            double perSample = elapsed() / double(tracer.samplesPerPixel());
+            double left = options.timeLimitSeconds - elapsed();
+            n = std::clamp(int(left / std::max(perSample, 1e-9)), 1, n);
+        }
         tracer.addSamples(n);
         progress.update(tracer.samplesPerPixel());
         if (options.timeLimitSeconds > 0.0 && elapsed() >= options.timeLimitSeconds) break;

@@ -17,9 +17,13 @@ struct TraceOptions {
     int spp = 256;
     uint64_t seed = 0;
     int threads = 0;  // 0 = all hardware threads
-    // Scattering events per path: 1 = direct lighting only. 16 leaves < 1e-6 of the energy of a
-    // lossless dielectric sphere unaccounted for.
-    int maxDepth = 16;
+    // Scattering events per path: 1 = direct lighting only. Russian roulette already keeps the
+    // expected path length finite; the cap only truncates light that a near-smooth dielectric
+    // traps by total internal reflection (GGX at alpha 1e-3 tilts some internal rays past the
+    // critical angle), which costs nothing on opaque scenes. Clear glass sphere furnace
+    // (32x32, 1024 spp), mean loss over the silhouette pixels: 4.3e-3 at depth 16, 2.1e-3 at 64,
+    // 2.9e-4 at 1024, 6e-5 (within its 7e-5 error) at 4096.
+    int maxDepth = 1024;
     double timeLimitSeconds = 0.0;  // > 0: stop after the first sample pass past the limit
     bool progress = false;          // progress bar on stderr
     Strategy strategy = Strategy::Mis;

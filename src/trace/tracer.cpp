@@ -7,8 +7,8 @@
 
 #include "core/camera.h"
 #include "core/error.h"
-#include "core/rng.h"
 #include "trace/path_integrator.h"
+#include "trace/path_sampler.h"
 
 namespace pbr::trace {
 
@@ -36,24 +36,32 @@ void renderTile(const PathIntegrator<Geometry>& integrator, const FilmContext& f
             const size_t index = size_t(y) * size_t(film.width) + size_t(x);
             glm::dvec3 sum(0.0);
             double sumLum = 0.0, sumSq = 0.0, covered = 0.0;
+            const uint64_t pixelSeed = hashSeed(film.seed, index);
             for (int s = sampleBegin; s < sampleEnd; ++s) {
-                Pcg32 rng(hashSeed(film.seed, index, uint64_t(s)));
+                PathSampler sampler(pixelSeed, uint32_t(s));
                 // Box filter: a uniform position inside the pixel (centre at +0.5).
-                float px = float(x) + rng.nextFloat();
-                float py = float(y) + rng.nextFloat();
+                glm::vec2 jitter = sampler.next2D();
+                float px = float(x) + jitter.x;
+                float py = float(y) + jitter.y;
                 Ray ray{film.camera.eye,
                         primaryRayDirection(film.camera, px, py, film.width, film.height)};
                 RayHit hit;
                 glm::vec3 L;
                 if (integrator.geometry->intersect(ray, std::numeric_limits<float>::infinity(),
                                                    hit)) {
-                    L = integrator.radiance(ray, hit, rng);
+                    L = integrator.radiance(ray, hit, sampler);
                     covered += 1.0;
                 } else {
                     switch (film.background.kind) {
-                        case BackgroundKind::Color: L = film.background.color; break;
-                        case BackgroundKind::Transparent: L = glm::vec3(0.0f); break;
-                        default: L = integrator.environment.radiance(ray.direction); break;
+                        case BackgroundKind::Color:
+                            L = film.background.color;
+                            break;
+                        case BackgroundKind::Transparent:
+                            L = glm::vec3(0.0f);
+                            break;
+                        default:
+                            L = integrator.environment.radiance(ray.direction);
+                            break;
                     }
                 }
                 // A NaN or infinity would poison the pixel for good; such a sample (a numerical

@@ -7,8 +7,10 @@
 // show the sharp environment (the tracer has no blurred copy), color:r,g,b a constant,
 // transparent rgb 0.
 //
-// Determinism: sample s of pixel (x, y) draws from Pcg32(hashSeed(seed, y * W + x, s)) and every
-// pixel accumulates its samples in order, so the image is bit-identical for any thread count.
+// Sampling: sample s of pixel (x, y) takes its numbers from PathSampler(hashSeed(seed, y * W + x),
+// s) (path_sampler.h: Owen-scrambled Sobol for the first bounce, PCG32 after), and every pixel
+// accumulates its samples in order, so the image is bit-identical for any thread count and any
+// split of the samples into passes.
 #pragma once
 
 #include <memory>
@@ -23,7 +25,7 @@
 namespace pbr::trace {
 
 class ProgressiveTracer {
-public:
+  public:
     explicit ProgressiveTracer(TraceOptions options = {});
     ~ProgressiveTracer();
     ProgressiveTracer(const ProgressiveTracer&) = delete;
@@ -50,7 +52,7 @@ public:
     // samples.
     std::vector<float> luminanceVariance() const;
 
-private:
+  private:
     struct Pixel {
         double rgb[3];
         double luminance;  // sum of per-sample luminance, in double for the variance

@@ -20,12 +20,11 @@ namespace {
 namespace fs = std::filesystem;
 
 class DiffFiles : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
-               ("pbr_diff_test_" + std::string(::testing::UnitTest::GetInstance()
-                                                   ->current_test_info()
-                                                   ->name()));
+               ("pbr_diff_test_" +
+                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
         Image grey(16, 16, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));

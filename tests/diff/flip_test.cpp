@@ -16,13 +16,16 @@
 namespace pbr::diff {
 namespace {
 
-Image uniform(int w, int h, float v) { return Image(w, h, glm::vec4(v, v, v, 1.0f)); }
+Image uniform(int w, int h, float v) {
+    return Image(w, h, glm::vec4(v, v, v, 1.0f));
+}
 
 Image noise(int w, int h, uint64_t seed, float scale) {
     Pcg32 rng(seed);
     Image img(w, h);
     for (glm::vec4& p : img.pixels)
-        p = glm::vec4(scale * rng.nextFloat(), scale * rng.nextFloat(), scale * rng.nextFloat(), 1.0f);
+        p = glm::vec4(scale * rng.nextFloat(), scale * rng.nextFloat(), scale * rng.nextFloat(),
+                      1.0f);
     return img;
 }
 
@@ -116,20 +119,43 @@ TEST(LdrFlip, LargerColourOffsetGivesLargerError) {
 TEST(LdrFlip, HighFrequencyDetailFadesWithViewingDistance) {
     // The CSFs and the feature detectors are both scaled by pixels per degree (sec. 3): seen from
     // farther away (more pixels per degree) a one-pixel checkerboard blends into its mean grey, so
-    // its FLIP against that grey must fall as ppd grows.
-    Image checker(32, 32), grey = uniform(32, 32, 0.5f);
-    for (int y = 0; y < 32; ++y)
-        for (int x = 0; x < 32; ++x) {
+    // its FLIP against that grey must fall as ppd grows. The property is about the pattern, not
+    // the image border: clamp-to-edge borders (as in the reference implementation) repeat the edge
+    // pixel, which unbalances the checkerboard wherever a kernel reaches past the border, and at
+    // 150 ppd the kernels are 43 (CSF) and 39 (feature) taps wide. So the image is large enough
+    // to have an interior, and the mean is taken only over pixels no kernel sees the border from.
+    const int size = 112;
+    Image checker(size, size), grey = uniform(size, size, 0.5f);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
             float v = ((x + y) % 2) ? 1.0f : 0.0f;
             checker.at(x, y) = glm::vec4(v, v, v, 1.0f);
         }
-    // Linear 0/1 average to 0.5 in linear light, which is what grey holds.
+    const float ppds[] = {2.0f, 8.0f, 30.0f, 67.0f, 150.0f};
+    // The widest support at the largest ppd, from the kernels themselves.
+    const int margin =
+        static_cast<int>(std::max(csfKernel(CsfChannel::BlueYellow, 150.0f)[0].horizontal.size(),
+                                  edgeKernelX(150.0f).horizontal.size()) /
+                         2);
+    ASSERT_LT(2 * margin, size - 16);
+    // Linear 0/1 average to 0.5 in linear light, which is what grey holds. Measured interior
+    // means: 1.0 (2 ppd), 0.9936 (8), 0.376 (30), 0.00105 (67), 0 (150 ppd).
     double previous = 2.0;
-    for (float ppd : {2.0f, 8.0f, 30.0f, 67.0f, 150.0f}) {
-        double m = mean(ldrFlip(checker, grey, ppd));
+    for (float ppd : ppds) {
+        std::vector<float> map = ldrFlip(checker, grey, ppd);
+        double sum = 0.0;
+        int count = 0;
+        for (int y = margin; y < size - margin; ++y)
+            for (int x = margin; x < size - margin; ++x, ++count)
+                sum += map[static_cast<size_t>(y) * size + x];
+        double m = sum / count;
         EXPECT_LT(m, previous) << "ppd " << ppd;
         previous = m;
     }
+    // From far enough away the pattern is invisible: the CSF-filtered checkerboard is the 0.5
+    // grey itself and the colour error vanishes (measured exactly 0 at 150 ppd; bound 1e-4 leaves
+    // room for float round-off in other compilers' filter sums).
+    EXPECT_LT(previous, 1e-4);
 }
 
 TEST(HdrFlip, IdenticalGivesZeroAndExposureOffsetGrows) {
@@ -149,6 +175,30 @@ TEST(HdrFlip, IdenticalGivesZeroAndExposureOffsetGrows) {
         EXPECT_GT(m, previous) << stops << " stops";
         previous = m;
     }
+}
+
+TEST(HdrFlip, IsThePerPixelMaximumOfLdrFlipOverTheExposures) {
+    // EG 2021 sec. 4: HDR-FLIP = max over the exposures of LDR-FLIP of the exposed,
+    // ACES-tone-mapped pair. Checked against ldrFlip() of images tone mapped here, exposure by
+    // exposure.
+    Image ref = noise(24, 24, 21, 6.0f), test = noise(24, 24, 22, 6.0f);
+    ExposureRange range = hdrFlipExposureRange(ref, {});
+    ASSERT_GE(range.count, 2);
+    std::vector<float> hdr = hdrFlip(ref, test, defaultPixelsPerDegree(), range);
+    std::vector<float> expected(hdr.size(), 0.0f);
+    for (int e = 0; e < range.count; ++e) {
+        float ev = range.start + static_cast<float>(e) * (range.stop - range.start) /
+                                     static_cast<float>(range.count - 1);
+        Image a = ref, b = test;
+        for (Image* img : {&a, &b})
+            for (glm::vec4& p : img->pixels)
+                for (int c = 0; c < 3; ++c) p[c] = hdrFlipToneMap(std::exp2(ev) * p[c]);
+        std::vector<float> ldr = ldrFlip(a, b, defaultPixelsPerDegree());
+        for (size_t i = 0; i < ldr.size(); ++i) expected[i] = std::max(expected[i], ldr[i]);
+    }
+    // Same float operations in the same order: equal up to exp2 of a differently rounded EV
+    // (measured max difference 0).
+    for (size_t i = 0; i < hdr.size(); ++i) ASSERT_NEAR(hdr[i], expected[i], 1e-5f) << i;
 }
 
 TEST(HdrFlip, ExposureRangeFollowsTheReference) {

@@ -13,7 +13,9 @@ namespace {
 
 // IEC 61966-2-1 encode, written out here so that the expected PSNR does not lean on the code
 // under test.
-double srgb(double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055; }
+double srgb(double c) {
+    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
 
 DiffSettings linearSettings() {
     DiffSettings s;

@@ -1,4 +1,5 @@
 // OpenEXR: float round trip with alpha, the shipped DWAB files decode, bad files fail.
+#include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 
@@ -20,8 +21,8 @@ Image testPattern(int w, int h) {
     Image image(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            image.at(x, y) = glm::vec4(0.001f * float(x * x), 1234.5f / float(1 + y), -0.0f + float(x) * 1e-7f,
-                                       (x + y) % 3 == 0 ? 0.0f : 0.75f);
+            image.at(x, y) = glm::vec4(0.001f * float(x * x), 1234.5f / float(1 + y),
+                                       -0.0f + float(x) * 1e-7f, (x + y) % 3 == 0 ? 0.0f : 0.75f);
     return image;
 }
 
@@ -34,7 +35,33 @@ TEST(Exr, SaveThenLoadIsBitExactFloatWithAlpha) {
     ASSERT_EQ(back.width, image.width);
     ASSERT_EQ(back.height, image.height);
     // FLOAT channels and lossless ZIP: exactly the same numbers.
-    for (size_t i = 0; i < image.pixels.size(); ++i) ASSERT_EQ(back.pixels[i], image.pixels[i]) << i;
+    for (size_t i = 0; i < image.pixels.size(); ++i)
+        ASSERT_EQ(back.pixels[i], image.pixels[i]) << i;
+}
+
+TEST(Exr, HalfPrecisionRoundsEachValueToElevenBits) {
+    TempDir dir;
+    Image image(64, 4);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 64; ++x)
+            image.at(x, y) = glm::vec4(0.01f + 0.37f * float(x), 1.0f / float(1 + x + y),
+                                       3e-3f * float(y + 1), 0.5f);
+    auto path = dir / "half.exr";
+    saveExr(image, path, ExrPrecision::Half);
+    {
+        Imf::InputFile file(path.c_str());
+        EXPECT_EQ(file.header().channels().findChannel("R")->type, Imf::HALF);
+    }
+    Image back = loadImage(path);
+    ASSERT_EQ(back.width, 64);
+    float worst = 0.0f;
+    for (size_t i = 0; i < image.pixels.size(); ++i)
+        for (int c = 0; c < 4; ++c)
+            worst = std::max(
+                worst, std::fabs(back.pixels[i][c] - image.pixels[i][c]) / image.pixels[i][c]);
+    // Round to nearest of a 10-bit mantissa: relative error <= 2^-11 (all values are normal halfs).
+    EXPECT_LE(worst, std::ldexp(1.0f, -11));
+    EXPECT_GT(worst, 0.0f);  // it really is half, not float
 }
 
 TEST(Exr, ShippedEnvironmentsAreRealDwabFilesThatDecode) {
@@ -71,7 +98,8 @@ TEST(Exr, TruncatedAndCorruptFilesThrowNamingTheFile) {
     auto bytes = test::readBytes(assetsDir() / "env" / "studio.exr");
     for (size_t keep : {size_t(8), size_t(300), bytes.size() / 2, bytes.size() - 10}) {
         auto path = dir / ("cut" + std::to_string(keep) + ".exr");
-        test::writeBytes(path, std::vector<unsigned char>(bytes.begin(), bytes.begin() + long(keep)));
+        test::writeBytes(path,
+                         std::vector<unsigned char>(bytes.begin(), bytes.begin() + long(keep)));
         test::expectErrorNaming([&] { loadImage(path); }, path);
     }
     auto garbled = dir / "garbled.exr";

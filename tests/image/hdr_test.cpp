@@ -1,4 +1,5 @@
-// Radiance HDR: the furnace is exactly 1, RLE files written by another encoder load, bad files fail.
+// Radiance HDR: the furnace is exactly 1, RLE files written by another encoder load, bad files
+// fail.
 #include <stb_image_write.h>
 
 #include <cmath>
@@ -45,8 +46,9 @@ TEST(Hdr, RunLengthEncodedFileFromStbLoads) {
                 float want = rgb[3 * (size_t(y) * w + x) + size_t(c)];
                 float got = image.at(x, y)[c];
                 // RGBE keeps 8 mantissa bits relative to the pixel's largest channel.
-                float largest = std::max({rgb[3 * (size_t(y) * w + x)], rgb[3 * (size_t(y) * w + x) + 1],
-                                          rgb[3 * (size_t(y) * w + x) + 2]});
+                float largest =
+                    std::max({rgb[3 * (size_t(y) * w + x)], rgb[3 * (size_t(y) * w + x) + 1],
+                              rgb[3 * (size_t(y) * w + x) + 2]});
                 worst = std::max(worst, std::fabs(got - want) / largest);
             }
     // Measured: 0.0039 (1/256, truncation of the mantissa); bound 1/128.
@@ -59,7 +61,8 @@ TEST(Hdr, TruncatedFilesThrowNamingTheFile) {
     auto bytes = test::readBytes(assetsDir() / "env" / "furnace.hdr");
     for (size_t keep : {size_t(5), size_t(40), bytes.size() - 1}) {
         auto path = dir / ("truncated" + std::to_string(keep) + ".hdr");
-        test::writeBytes(path, std::vector<unsigned char>(bytes.begin(), bytes.begin() + long(keep)));
+        test::writeBytes(path,
+                         std::vector<unsigned char>(bytes.begin(), bytes.begin() + long(keep)));
         test::expectErrorNaming([&] { loadImage(path); }, path);
     }
     // An RLE file cut in the middle of a scanline.

@@ -10,9 +10,9 @@ namespace pbr::test {
 namespace {
 
 struct Estimate {
-    double mean;            // mean luminance over fully covered pixels
-    double standardError;   // of that mean
-    double meanVariance;    // mean per-pixel variance of one sample
+    double mean;           // mean luminance over fully covered pixels
+    double standardError;  // of that mean
+    double meanVariance;   // mean per-pixel variance of one sample
 };
 
 Estimate estimate(const TraceResult& r) {
@@ -41,10 +41,9 @@ Estimate render(const Material& m, trace::Strategy strategy, int spp) {
 }
 
 void expectAgreement(const Estimate& a, const Estimate& b, const char* what) {
-    double tolerance = 3.0 * std::sqrt(a.standardError * a.standardError +
-                                       b.standardError * b.standardError);
-    EXPECT_LE(std::abs(a.mean - b.mean), tolerance)
-        << what << ": " << a.mean << " vs " << b.mean;
+    double tolerance =
+        3.0 * std::sqrt(a.standardError * a.standardError + b.standardError * b.standardError);
+    EXPECT_LE(std::abs(a.mean - b.mean), tolerance) << what << ": " << a.mean << " vs " << b.mean;
 }
 
 TEST(Estimators, AgreeAndMisHasTheLowestVarianceOnGlossyPlastic) {
@@ -59,10 +58,11 @@ TEST(Estimators, AgreeAndMisHasTheLowestVarianceOnGlossyPlastic) {
     expectAgreement(bsdf, light, "BSDF-only vs light-only");
     EXPECT_LT(mis.meanVariance, bsdf.meanVariance);
     EXPECT_LT(mis.meanVariance, light.meanVariance);
-    std::printf("mean: mis %.5f +- %.5f  bsdf %.5f +- %.5f  light %.5f +- %.5f\n"
-                "variance per sample: mis %.4g  bsdf %.4g  light %.4g\n",
-                mis.mean, mis.standardError, bsdf.mean, bsdf.standardError, light.mean,
-                light.standardError, mis.meanVariance, bsdf.meanVariance, light.meanVariance);
+    std::printf(
+        "mean: mis %.5f +- %.5f  bsdf %.5f +- %.5f  light %.5f +- %.5f\n"
+        "variance per sample: mis %.4g  bsdf %.4g  light %.4g\n",
+        mis.mean, mis.standardError, bsdf.mean, bsdf.standardError, light.mean, light.standardError,
+        mis.meanVariance, bsdf.meanVariance, light.meanVariance);
 }
 
 }  // namespace

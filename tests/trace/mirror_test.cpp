@@ -38,9 +38,9 @@ TEST(Mirror, MatchesTheAnalyticReflectionPerPixel) {
             constexpr int kGrid = 8;
             for (int j = 0; j < kGrid; ++j)
                 for (int i = 0; i < kGrid; ++i) {
-                    glm::vec3 d = primaryRayDirection(camera, float(x) + (float(i) + 0.5f) / kGrid,
-                                                      float(y) + (float(j) + 0.5f) / kGrid, size,
-                                                      size);
+                    glm::vec3 d =
+                        primaryRayDirection(camera, float(x) + (float(i) + 0.5f) / kGrid,
+                                            float(y) + (float(j) + 0.5f) / kGrid, size, size);
                     trace::Ray ray{camera.eye, d};
                     trace::RayHit hit;
                     trace::SphereGeometry sphere;

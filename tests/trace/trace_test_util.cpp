@@ -17,13 +17,15 @@ Image proceduralEnvironment(int width, int height,
     return image;
 }
 
-Image constantEnvironment(float value) { return Image(64, 32, glm::vec4(value, value, value, 1)); }
+Image constantEnvironment(float value) {
+    return Image(64, 32, glm::vec4(value, value, value, 1));
+}
 
 Image sunSkyEnvironment() {
     const glm::vec3 sun = glm::normalize(glm::vec3(0.5f, 0.7f, 0.5f));
     return proceduralEnvironment(256, 128, [sun](glm::vec3 d) {
-        glm::vec3 sky = glm::mix(glm::vec3(0.1f, 0.1f, 0.1f), glm::vec3(0.3f, 0.5f, 0.9f),
-                                 0.5f + 0.5f * d.y);
+        glm::vec3 sky =
+            glm::mix(glm::vec3(0.1f, 0.1f, 0.1f), glm::vec3(0.3f, 0.5f, 0.9f), 0.5f + 0.5f * d.y);
         // A ~6 degree disc 50x brighter than the sky.
         return glm::dot(d, sun) > 0.9945f ? glm::vec3(50.0f) : sky;
     });

@@ -1,0 +1,66 @@
+// display_pass.h — the GPU side of the view: the raster target the Renderer draws into
+// (multisampled, resolved to a float texture), the textures of the traced film and the heat
+// map, and the pass that tone maps them into the window (shaders/app/display.frag).
+#pragma once
+
+#include <cstdint>
+
+#include "app/app_state.h"
+#include "gl/gl_objects.h"
+#include "gl/program.h"
+#include "image/image.h"
+
+namespace pbr::app {
+
+struct ViewRect {
+    int x = 0, y = 0;  // lower-left corner in framebuffer pixels (GL convention)
+    int width = 1, height = 1;
+};
+
+class DisplayPass {
+  public:
+    DisplayPass();  // needs a current context
+
+    // Binds the raster target of `width` x `height` with `samples` MSAA samples (1 = none;
+    // clamped to GL_MAX_SAMPLES), reallocated when either changes, as the draw framebuffer; the
+    // Renderer then draws into it.
+    void beginRaster(int width, int height, int samples);
+    // Resolves the samples into the texture display() reads.
+    void endRaster();
+
+    void uploadTraced(const Image& image);
+    void uploadHeat(const Image& image);
+    bool hasTraced() const { return tracedWidth_ > 0; }
+    bool hasHeat() const { return heatWidth_ > 0; }
+
+    // Raster view fast path (llvmpipe): tone map the raster target once, at its own size, into
+    // an 8-bit texture (when it or the display settings changed), and blit that to the window
+    // every frame. Returns whether it tone mapped.
+    bool toneMapRaster(float exposureEv, int tonemap);
+    void blitRaster(const ViewRect& rect) const;
+
+    // Draws the view into the window's default framebuffer over `rect`. Without a fresh traced
+    // film (or heat map) the raster image stands in for it.
+    void display(const ViewRect& rect, ViewMode mode, float splitX, float exposureEv, int tonemap,
+                 bool tracedFresh, bool heatFresh) const;
+
+  private:
+    // The display program over `rect` of the bound draw framebuffer (display.frag's uMode).
+    void draw(const ViewRect& rect, int shaderMode, float splitX, float exposureEv,
+              int tonemap) const;
+
+    gl::Program program_;
+    gl::VertexArray emptyVao_;
+    gl::Framebuffer msFbo_, resolveFbo_;
+    gl::Renderbuffer msColor_, msDepth_;
+    gl::Texture resolved_, traced_, heat_, displayed_;
+    gl::Framebuffer displayFbo_;
+    // What displayed_ holds: the raster target's generation and the display settings.
+    uint64_t rasterGeneration_ = 0, displayedGeneration_ = 0;
+    float displayedExposure_ = 0.0f;
+    int displayedTonemap_ = -1;
+    int rasterWidth_ = 0, rasterHeight_ = 0, samples_ = 0, maxSamples_ = 4;
+    int tracedWidth_ = 0, tracedHeight_ = 0, heatWidth_ = 0, heatHeight_ = 0;
+};
+
+}  // namespace pbr::app

@@ -1,0 +1,143 @@
+// path_sampler.h — the random numbers of one camera path: randomized quasi-Monte Carlo for the
+// first dimensions (where nearly all of the image's variance is), independent PCG32 after.
+//
+// The QMC part is Burley 2020, "Practical Hash-based Owen Scrambling" (JCGT 9(4)), the sampler
+// Cycles calls Sobol-Burley: every 2D request is the Sobol (0,2)-sequence (dimensions 0 and 1)
+// at a shuffled sample index, both coordinates Owen-scrambled, with a fresh shuffle and fresh
+// scrambles per request (padding). Owen scrambling makes each point uniformly distributed, so the
+// estimator stays unbiased, while the points of one pixel stratify each 2D projection: the
+// error falls faster than 1/sqrt(N) on the smooth integrands of the first bounce.
+//
+// Determinism: everything is a function of (seed, pixel, sample index, request number), never
+// of the thread or of the order in which pixels or passes run.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "core/rng.h"
+
+namespace pbr::trace {
+
+namespace sobol {
+
+inline uint32_t reverseBits(uint32_t x) {
+    x = __builtin_bswap32(x);
+    x = ((x & 0x0F0F0F0Fu) << 4) | ((x >> 4) & 0x0F0F0F0Fu);
+    x = ((x & 0x33333333u) << 2) | ((x >> 2) & 0x33333333u);
+    return ((x & 0x55555555u) << 1) | ((x >> 1) & 0x55555555u);
+}
+
+// Laine-Karras style permutation of the bits from the lowest up (Burley 2020, listing 2): a
+// base-2 Owen scramble of reverseBits(x).
+inline uint32_t laineKarras(uint32_t x, uint32_t seed) {
+    x += seed;
+    x ^= x * 0x6c50b47cu;
+    x ^= x * 0xb82f1e52u;
+    x ^= x * 0xc7afe638u;
+    x ^= x * 0x8d22f6e6u;
+    return x;
+}
+
+// Nested uniform (Owen) scramble of x, Burley 2020 listing 3.
+inline uint32_t owenScramble(uint32_t x, uint32_t seed) {
+    return reverseBits(laineKarras(reverseBits(x), seed));
+}
+
+// Sobol dimension 1 before its final bit reversal: the generator is Pascal's triangle mod 2
+// (direction numbers v_0 = 2^31, v_k = v_{k-1} ^ (v_{k-1} >> 1)), and by Lucas's theorem
+// C(i, j) is odd iff the bits of j are a subset of those of i, so output bit j is the XOR of the
+// index bits i over the supersets of j: five butterfly steps instead of a loop over 32 bits.
+// dimension1(i) = reverseBits(dimension1Unreversed(i)) (tests/trace/path_sampler_test.cpp
+// checks it against the direction-number loop).
+inline uint32_t dimension1Unreversed(uint32_t index) {
+    uint32_t z = index;
+    z ^= (z >> 1) & 0x55555555u;
+    z ^= (z >> 2) & 0x33333333u;
+    z ^= (z >> 4) & 0x0F0F0F0Fu;
+    z ^= (z >> 8) & 0x00FF00FFu;
+    z ^= (z >> 16) & 0x0000FFFFu;
+    return z;
+}
+inline uint32_t dimension1(uint32_t index) {
+    return reverseBits(dimension1Unreversed(index));
+}
+
+// A cheap 32-bit integer hash (Wellons' lowbias32) for the per-request seeds.
+inline uint32_t hash32(uint32_t x) {
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+
+inline uint32_t hashCombine(uint32_t seed, uint32_t v) {
+    return seed ^ (v + (seed << 6) + (seed >> 2));
+}
+
+// 32-bit fixed point -> float in [0, 1): the top 24 bits, exactly representable, never 1.
+inline float toFloat(uint32_t bits) {
+    return float(bits >> 8) * 0x1p-24f;
+}
+
+}  // namespace sobol
+
+class PathSampler {
+  public:
+    // QMC for the first kQmcRequests requests (camera position, then five per bounce: two 2D
+    // for the environment sample, one 1D for the lobe, one 2D for the direction, ...).
+    static constexpr uint32_t kQmcRequests = 12;
+
+    PathSampler(uint64_t pixelSeed, uint32_t sampleIndex)
+        : pixelSeed_(uint32_t(pixelSeed ^ (pixelSeed >> 32))),
+          reversedIndex_(sobol::reverseBits(sampleIndex)),
+          rng_(hashSeed(pixelSeed, sampleIndex)) {}
+
+    // Two 32-bit fixed-point coordinates in [0, 2^32).
+    glm::uvec2 next2DBits() {
+        if (request_ >= kQmcRequests) {
+            ++request_;
+            uint32_t a = rng_.nextUint();
+            return glm::uvec2(a, rng_.nextUint());
+        }
+        uint32_t seed = nextSeed();
+        // The shuffled index owenScramble(sampleIndex, seed); Sobol dimension 0 is
+        // reverseBits(index) and dimension 1 reverseBits(dimension1Unreversed(index)), so their
+        // Owen scrambles reverseBits(laineKarras(reverseBits(.))) lose two reversals each.
+        uint32_t index = sobol::reverseBits(sobol::laineKarras(reversedIndex_, seed));
+        uint32_t x = sobol::reverseBits(sobol::laineKarras(index, sobol::hashCombine(seed, 1u)));
+        uint32_t y = sobol::reverseBits(
+            sobol::laineKarras(sobol::dimension1Unreversed(index), sobol::hashCombine(seed, 2u)));
+        return glm::uvec2(x, y);
+    }
+    glm::vec2 next2D() {
+        glm::uvec2 b = next2DBits();
+        return glm::vec2(sobol::toFloat(b.x), sobol::toFloat(b.y));
+    }
+    // One dimension: the Owen-scrambled van der Corput sequence at a shuffled index.
+    float next1D() {
+        if (request_ >= kQmcRequests) {
+            ++request_;
+            return rng_.nextFloat();
+        }
+        uint32_t seed = nextSeed();
+        uint32_t index = sobol::reverseBits(sobol::laineKarras(reversedIndex_, seed));
+        return sobol::toFloat(
+            sobol::reverseBits(sobol::laineKarras(index, sobol::hashCombine(seed, 1u))));
+    }
+    // Independent numbers (Russian roulette and the deep bounces).
+    float nextIndependent() { return rng_.nextFloat(); }
+
+  private:
+    uint32_t nextSeed() { return sobol::hash32(pixelSeed_ + 0x9e3779b9u * ++request_); }
+
+    uint32_t pixelSeed_;
+    uint32_t reversedIndex_;
+    uint32_t request_ = 0;
+    Pcg32 rng_;
+};
+
+}  // namespace pbr::trace

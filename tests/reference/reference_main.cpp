@@ -1,0 +1,197 @@
+// reference_main.cpp — regenerates and tabulates the raster-against-reference set.
+//
+//   pbr_reference regenerate --refs DIR [--spp N] [--threads T] [PRESET_ENV...]
+//       path-traces the canonical scene of every preset x environment (or the named ones,
+//       e.g. glass_studio) at N spp (default kReferenceSpp) and writes DIR/<preset>_<env>.exr.
+//   pbr_reference table --refs DIR --budgets FILE [--markdown OUT]
+//       renders the rasterizer side and prints the relMAE table (and writes it to OUT).
+//   pbr_reference budgets --refs DIR --markdown OUT.json
+//       writes the budgets file from a fresh table (see budgets() for the rule).
+//   pbr_reference noise --spp N PRESET ENV
+//       relMAE between two traces of N spp with different seeds (how much of a number is noise).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/material_io.h"
+#include "image/image_io.h"
+#include "reference_set.h"
+#include "reference_table.h"
+#include "trace/tracer.h"
+
+namespace fs = std::filesystem;
+using namespace pbr;
+using namespace pbr::reference;
+
+namespace {
+
+struct Args {
+    std::string mode;
+    fs::path refs, budgets, markdown;
+    int spp = kReferenceSpp, threads = 0;
+    std::vector<std::string> names;
+};
+
+int parseInt(const std::string& text, const std::string& what) {
+    char* end = nullptr;
+    long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || v < 0 || v > (1 << 24))
+        throw Error(what + ": '" + text + "' is not a count");
+    return static_cast<int>(v);
+}
+
+Args parseArgs(int argc, char** argv) {
+    if (argc < 2) throw Error("usage: pbr_reference regenerate|table|noise ...");
+    Args a;
+    a.mode = argv[1];
+    for (int i = 2; i < argc; ++i) {
+        std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw Error(arg + " needs a value");
+            return argv[++i];
+        };
+        if (arg == "--refs")
+            a.refs = value();
+        else if (arg == "--budgets")
+            a.budgets = value();
+        else if (arg == "--markdown")
+            a.markdown = value();
+        else if (arg == "--spp")
+            a.spp = parseInt(value(), "--spp");
+        else if (arg == "--threads")
+            a.threads = parseInt(value(), "--threads");
+        else if (arg.rfind("--", 0) == 0)
+            throw Error("unknown option " + arg);
+        else
+            a.names.push_back(arg);
+    }
+    return a;
+}
+
+Image trace(const Scene& scene, int spp, uint64_t seed, int threads) {
+    trace::TraceOptions options;
+    options.spp = spp;
+    options.seed = seed;
+    options.threads = threads;
+    return trace::renderTrace(scene, options);
+}
+
+// Two independent halves per reference: their mean is the reference (kReferenceSpp in all), and
+// relMAE(A, B) / 2 estimates the reference's own noise (each half has sqrt(2) times the mean's
+// noise, and A - B has sqrt(2) times a half's), written to DIR/noise.json.
+int regenerate(const Args& a) {
+    if (a.refs.empty()) throw Error("regenerate needs --refs DIR");
+    fs::create_directories(a.refs);
+    const fs::path noisePath = a.refs / "noise.json";
+    nlohmann::json noise = nlohmann::json::object();
+    if (std::ifstream in(noisePath); in) noise = nlohmann::json::parse(in, nullptr, false);
+    if (!noise.is_object()) noise = nlohmann::json::object();
+    const int halfSpp = std::max(1, a.spp / 2);
+    for (const std::string& preset : materialPresetNames()) {
+        for (const std::string& env : referenceEnvironments()) {
+            std::string name = preset + "_" + env;
+            if (!a.names.empty() &&
+                std::find(a.names.begin(), a.names.end(), name) == a.names.end())
+                continue;
+            Scene scene = canonicalScene(preset, env);
+            Image first = trace(scene, halfSpp, kReferenceSeed, a.threads);
+            Image second = trace(scene, halfSpp, kReferenceSeed + 1000, a.threads);
+            Image mean = first;
+            for (size_t i = 0; i < mean.pixels.size(); ++i)
+                mean.pixels[i] = 0.5f * (first.pixels[i] + second.pixels[i]);
+            fs::path path = referencePath(a.refs, preset, env);
+            saveExr(mean, path, ExrPrecision::Half);
+            double floor = 0.5 * coveredRelMae(first, second);
+            noise[name] = {{"spp", 2 * halfSpp}, {"noiseRelMae", floor}};
+            std::ofstream(noisePath) << noise.dump(2) << "\n";
+            std::printf("wrote %s (%d spp, noise relMAE %.4f)\n", path.c_str(), 2 * halfSpp, floor);
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}
+
+int table(const Args& a) {
+    if (a.refs.empty() || a.budgets.empty()) throw Error("table needs --refs and --budgets");
+    std::string text =
+        formatTable(measureTable(a.refs), loadBudgets(a.budgets), loadNoise(a.refs));
+    std::printf("%s", text.c_str());
+    if (!a.markdown.empty()) std::ofstream(a.markdown) << text;
+    return 0;
+}
+
+// Writes budgets.json from a fresh table: the issue's target where the rasterizer meets it, else
+// the measured relMAE rounded up to 3 decimals plus 5 % (llvmpipe builds differ in the last bits)
+// with a note that it misses the target. Transmission (glass) always gets its measured budget.
+int budgets(const Args& a) {
+    if (a.refs.empty() || a.markdown.empty()) throw Error("budgets needs --refs and --markdown OUT");
+    const auto& envs = referenceEnvironments();
+    nlohmann::json out;
+    out["comment"] = {
+        "relMAE budgets of the rasterizer against the path tracer (tests/reference/README.md).",
+        "Targets (issue 5): <= 0.03 for opaque presets, <= 0.01 under the furnace, a measured",
+        "budget for transmission. A budget above its target says so in its note: it is the",
+        "number measured, not a goal. Written by `pbr_reference budgets`; edit by hand only",
+        "to tighten."};
+    for (const TableRow& row : measureTable(a.refs)) {
+        for (size_t e = 0; e < envs.size(); ++e) {
+            double measured = row.relMae[e];
+            double target = targetRelMae(envs[e]);
+            bool transmission = row.preset == "glass";
+            nlohmann::json entry;
+            char note[256];
+            if (measured <= target && !transmission) {
+                entry["relMae"] = target;
+                std::snprintf(note, sizeof note, "meets the target (measured %.4f)", measured);
+            } else {
+                entry["relMae"] = std::ceil(measured * 1.05 * 1000.0) / 1000.0;
+                std::snprintf(note, sizeof note,
+                              "%s: measured %.4f%s", transmission ? "transmission, measured budget" :
+                              "MISSES the target", measured,
+                              measured > target ? (std::string(" > target ") +
+                                                   std::to_string(target).substr(0, 4)).c_str() : "");
+            }
+            entry["note"] = note;
+            out["budgets"][row.preset][envs[e]] = entry;
+        }
+    }
+    std::ofstream(a.markdown) << out.dump(2) << "\n";
+    std::printf("wrote %s\n", a.markdown.c_str());
+    return 0;
+}
+
+int noise(const Args& a) {
+    if (a.names.size() != 2) throw Error("noise takes PRESET ENV");
+    Scene scene = canonicalScene(a.names[0], a.names[1]);
+    Image first = trace(scene, a.spp, 101, a.threads), second = trace(scene, a.spp, 202, a.threads);
+    std::printf("%s %s %d spp: relMAE between two seeds %.5f\n", a.names[0].c_str(),
+                a.names[1].c_str(), a.spp, coveredRelMae(first, second));
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        Args a = parseArgs(argc, argv);
+        if (a.mode == "regenerate") return regenerate(a);
+        if (a.mode == "table") return table(a);
+        if (a.mode == "noise") return noise(a);
+        if (a.mode == "budgets") return budgets(a);
+        throw Error("unknown mode '" + a.mode + "' (regenerate, table, noise)");
+    } catch (const Error& e) {
+        std::fprintf(stderr, "pbr_reference: error: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "pbr_reference: internal error: %s\n", e.what());
+        return 2;
+    }
+}

@@ -1,0 +1,80 @@
+// The path sampler (Owen-scrambled Sobol, Burley 2020): the fast Sobol dimension 1 equals the
+// direction-number definition, each pixel's points stratify like a (0,2)-sequence, and across
+// pixels every point is uniform (what keeps the estimator unbiased).
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "core/rng.h"
+#include "trace/path_sampler.h"
+
+namespace pbr::test {
+namespace {
+
+using namespace trace;
+
+TEST(PathSampler, FastSobolDimensionOneMatchesTheDirectionNumbers) {
+    auto reference = [](uint32_t index) {
+        uint32_t result = 0;
+        for (uint32_t v = 1u << 31; index != 0; index >>= 1, v ^= v >> 1)
+            if (index & 1u) result ^= v;
+        return result;
+    };
+    Pcg32 rng(5);
+    for (uint32_t i = 0; i < 4096; ++i) ASSERT_EQ(sobol::dimension1(i), reference(i)) << i;
+    for (int i = 0; i < 100000; ++i) {
+        uint32_t index = rng.nextUint();
+        ASSERT_EQ(sobol::dimension1(index), reference(index)) << index;
+    }
+}
+
+TEST(PathSampler, FirstSixteenPointsOfAPixelFillEveryElementaryInterval) {
+    // A (0,2)-sequence, and Owen scrambling keeps the property: the first 2^4 points put exactly
+    // one point in each cell of the 16x1, 8x2, 4x4, 2x8 and 1x16 partitions, for every request.
+    for (uint64_t pixel = 0; pixel < 50; ++pixel) {
+        for (uint32_t request = 0; request < PathSampler::kQmcRequests; ++request) {
+            std::vector<glm::vec2> points;
+            for (uint32_t s = 0; s < 16; ++s) {
+                PathSampler sampler(hashSeed(3, pixel), s);
+                glm::vec2 p(0.0f);
+                for (uint32_t r = 0; r <= request; ++r) p = sampler.next2D();
+                points.push_back(p);
+            }
+            for (int bitsX = 0; bitsX <= 4; ++bitsX) {
+                std::set<int> cells;
+                for (glm::vec2 p : points)
+                    cells.insert(int(p.x * float(1 << bitsX)) * 16 +
+                                 int(p.y * float(1 << (4 - bitsX))));
+                EXPECT_EQ(cells.size(), 16u)
+                    << "pixel " << pixel << " request " << request << " partition " << (1 << bitsX)
+                    << "x" << (1 << (4 - bitsX));
+            }
+        }
+    }
+}
+
+TEST(PathSampler, EachPointIsUniformAcrossPixels) {
+    // Chi-square over 16 x 16 cells for sample 5's request 2 (2D) and request 0 (1D after a 2D),
+    // 65536 pixels: 255 degrees of freedom, 99.9% quantile 330.5.
+    constexpr int kPixels = 65536, kCells = 16;
+    std::vector<int> counts2d(kCells * kCells, 0), counts1d(kCells * kCells, 0);
+    for (int pixel = 0; pixel < kPixels; ++pixel) {
+        PathSampler sampler(hashSeed(9, uint64_t(pixel)), 5);
+        glm::vec2 a = sampler.next2D();
+        sampler.next2D();
+        glm::vec2 c = sampler.next2D();
+        float d = sampler.next1D();
+        counts2d[size_t(int(c.x * kCells) * kCells + int(c.y * kCells))]++;
+        counts1d[size_t(int(a.x * kCells) * kCells + int(d * kCells))]++;
+    }
+    auto chiSquare = [](const std::vector<int>& counts) {
+        double expected = double(kPixels) / double(counts.size()), sum = 0.0;
+        for (int n : counts) sum += (n - expected) * (n - expected) / expected;
+        return sum;
+    };
+    EXPECT_LT(chiSquare(counts2d), 330.5);
+    EXPECT_LT(chiSquare(counts1d), 330.5);
+}
+
+}  // namespace
+}  // namespace pbr::test
