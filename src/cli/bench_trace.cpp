@@ -36,7 +36,8 @@ double processCpuSeconds() {
 }
 
 struct BenchOptions {
-    int spp = 256;            // throughput run
+    int spp = 64;             // throughput run
+    int repeat = 5;           // throughput runs, the best counts
     int referenceSpp = 8192;  // the "long reference"
     int maxSpp = 4096;        // convergence run gives up here
     int threads = 0;
@@ -79,19 +80,32 @@ CaseResult runCase(const BenchOptions& o, const std::string& model) {
     tracer.addSamples(4);  // warm-up: page in the environment and the BVH
 
     // Throughput: every camera path counts, hit or miss (as a renderer's samples per pixel).
-    tracer.reset(scene);
-    start = Clock::now();
-    double cpuStart = processCpuSeconds();
-    tracer.addSamples(o.spp);
-    double seconds = secondsSince(start);
-    double cpuSeconds = processCpuSeconds() - cpuStart;
+    // The best of --repeat runs: on a machine shared with other jobs the fastest run is the
+    // one least disturbed by them (the median is printed too).
+    std::vector<double> wall, cpu;
+    for (int run = 0; run < o.repeat; ++run) {
+        tracer.reset(scene);
+        start = Clock::now();
+        double cpuStart = processCpuSeconds();
+        tracer.addSamples(o.spp);
+        wall.push_back(secondsSince(start));
+        cpu.push_back(processCpuSeconds() - cpuStart);
+    }
+    std::vector<double> sortedWall = wall;
+    std::sort(sortedWall.begin(), sortedWall.end());
+    double seconds = sortedWall.front();
+    double cpuSeconds = *std::min_element(cpu.begin(), cpu.end());
     result.pathsPerSecond = pixels * o.spp / seconds;
     result.pathsPerCpuSecond = pixels * o.spp / cpuSeconds;
+    std::printf("  throughput runs (wall s):");
+    for (double w : wall) std::printf(" %.3f", w);
+    std::printf("; median %.2f M paths/s\n",
+                pixels * o.spp / sortedWall[sortedWall.size() / 2] * 1e-6);
     Image image = tracer.image();
     for (const glm::vec4& p : image.pixels) result.coverage += double(p.a);
     result.coverage /= pixels;
     std::printf(
-        "  throughput: %d spp in %.3f s = %.2f M paths/s; %.3f CPU s = %.2f M paths per "
+        "  throughput (best): %d spp in %.3f s = %.2f M paths/s; %.3f CPU s = %.2f M paths per "
         "CPU second (%.0f%% of primary rays hit)\n",
         o.spp, seconds, result.pathsPerSecond * 1e-6, cpuSeconds, result.pathsPerCpuSecond * 1e-6,
         100.0 * result.coverage);
@@ -148,8 +162,11 @@ CaseResult runCase(const BenchOptions& o, const std::string& model) {
 }
 
 void run(const BenchOptions& o) {
-    if (o.spp < 1 || o.referenceSpp < 1 || o.maxSpp < 1 || o.size < 1)
-        throw Error("bench trace: --spp, --reference-spp, --max-spp and --size must be >= 1");
+    if (o.spp < 1 || o.repeat < 1 || o.referenceSpp < 1 || o.maxSpp < 1 || o.size < 1)
+        throw Error(
+            "bench trace: --spp, --repeat, --reference-spp, --max-spp and --size must be >= 1");
+    // Line-buffered, so that a long run shows its progress when piped to a file.
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
     std::printf(
         "pbrview bench trace\n%s\nthreads: %d; %dx%d; red_plastic, studio environment, "
         "camera distance 4.2, fov 30\n",
@@ -157,9 +174,9 @@ void run(const BenchOptions& o) {
     std::vector<CaseResult> results;
     for (const std::string& model : o.models) results.push_back(runCase(o, model));
     std::printf(
-        "\n| model | M paths/s (wall) | M paths per CPU s | spp to %.3g%% relMAE | time to "
-        "%.3g%% relMAE | relMAE at 64 spp |\n|---|---|---|---|---|---|\n",
-        100.0 * o.target, 100.0 * o.target);
+        "\n| model | M paths/s (wall, best of %d) | M paths per CPU s | spp to %.3g%% relMAE | "
+        "time to %.3g%% relMAE | relMAE at 64 spp |\n|---|---|---|---|---|---|\n",
+        o.repeat, 100.0 * o.target, 100.0 * o.target);
     for (const CaseResult& r : results) {
         std::printf("| %s | %.2f | %.2f | ", r.model.c_str(), r.pathsPerSecond * 1e-6,
                     r.pathsPerCpuSecond * 1e-6);
@@ -180,7 +197,9 @@ void setup(CLI::App& bench) {
         "Path tracer throughput (camera paths per second, hits and misses) and the render time\n"
         "to reach 1% relMAE against a long reference, on the canonical sphere scene and the\n"
         "shaderball mesh (128x128, red_plastic, studio).");
-    cmd->add_option("--spp", options->spp, "samples per pixel of the throughput run (default 256)");
+    cmd->add_option("--spp", options->spp, "samples per pixel of each throughput run (default 64)");
+    cmd->add_option("--repeat", options->repeat,
+                    "throughput runs; the fastest is reported, the median printed (default 5)");
     cmd->add_option("--reference-spp", options->referenceSpp,
                     "samples per pixel of the reference (default 8192)");
     cmd->add_option("--max-spp", options->maxSpp,
