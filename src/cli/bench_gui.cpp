@@ -23,6 +23,7 @@ struct BenchGuiOptions {
     int warmup = 10;
     std::string size = "1280x720";
     bool profile = false;
+    float rasterScale = 1.0f;
 };
 
 struct CaseResult {
@@ -69,6 +70,7 @@ void run(const BenchGuiOptions& options) {
     app::App previewer(gui);
     previewer.waitUntilReady();
     previewer.setProfiling(options.profile);
+    previewer.state().rasterScale = options.rasterScale;
     std::printf("pbrview bench gui\n%s\n", benchMachineLine().c_str());
     std::printf("gl: %s\n", previewer.glDescription().c_str());
     std::printf(
@@ -114,6 +116,10 @@ void setup(CLI::App& bench) {
     gui->add_option("--warmup", options->warmup, "untimed frames first, per case")
         ->capture_default_str();
     gui->add_option("--size", options->size, "window size WxH")->capture_default_str();
+    gui->add_option("--raster-scale", options->rasterScale,
+                    "the panel's raster scale (0.25..1): the view's resolution before adaptation")
+        ->check(CLI::Range(0.25f, 1.0f))
+        ->capture_default_str();
     gui->add_flag("--profile", options->profile,
                   "also time the phases (ui, raster, display, imgui), each followed by a glFinish");
     gui->callback([options]() { run(*options); });

@@ -119,9 +119,9 @@ TEST(GuiScreenshot, RoughnessChangesTheSpherePixels) {
     ASSERT_GT(n, 0.0);
     std::printf("roughness change: mean %.2f codes, %.1f%% of the pixels by > 8\n", sum / n,
                 100.0 * changed / (n / 3.0));
-    // Measured: roughness 0.35 -> 0.05 changes the sphere by 14.4 codes on average and 70% of
-    // its pixels by more than 8 codes (10.2 and 46% with the raster's earlier irradiance); a
-    // frame that ignored the setting would give 0.
+    // Measured: roughness 0.35 -> 0.05 changes the sphere by 10-14 codes on average and 37-70%
+    // of its pixels by more than 8 codes (over the raster's revisions of this session); a frame
+    // that ignored the setting would give 0.
     EXPECT_GT(sum / n, 4.0);
     EXPECT_GT(changed, static_cast<int>(0.15 * n / 3.0));
 }
@@ -131,10 +131,31 @@ TEST(GuiScreenshot, TracedViewShowsTheSphere) {
     std::printf("traced sphere: area / disc %.4f, centre (%.2f, %.2f)\n",
                 c.count / expectedSphereArea(), c.centerX, c.centerY);
     // Half-resolution film, bilinearly magnified: the outline is ~2 pixels soft. Measured:
-    // area / disc = 1.015-1.017, centre within 0.45 px.
+    // area / disc = 1.009-1.017, centre within 0.5 px.
     EXPECT_NEAR(c.count / expectedSphereArea(), 1.0, 0.03);
     EXPECT_NEAR(c.centerX, kPanelWidth + 0.5 * (kWidth - kPanelWidth), 2.0);
     EXPECT_NEAR(c.centerY, 0.5 * kHeight, 2.0);
+}
+
+// The traced view must show the tracer's film, not the raster image standing in for it: at a
+// few samples per pixel its pixels differ from the raster's by Monte Carlo noise.
+TEST(GuiScreenshot, TracedViewIsNotTheRasterImage) {
+    Bytes raster = loadShot("default"), traced = loadShot("traced");
+    ASSERT_EQ(raster.rgb.size(), traced.rgb.size());
+    double sum = 0.0, n = 0.0;
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = kPanelWidth; x < kWidth; ++x) {
+            glm::ivec3 r = raster.at(x, y);
+            if (std::max(r.x, std::max(r.y, r.z)) <= 2) continue;
+            glm::ivec3 d = glm::abs(r - traced.at(x, y));
+            sum += d.x + d.y + d.z;
+            n += 3.0;
+        }
+    ASSERT_GT(n, 0.0);
+    std::printf("traced vs raster: mean %.2f codes\n", sum / n);
+    // Measured: 17-26 codes over the raster's revisions (noise at ~10 spp plus the split-sum
+    // error); the raster image itself would give 0.
+    EXPECT_GT(sum / n, 4.0);
 }
 
 }  // namespace
