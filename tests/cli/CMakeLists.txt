@@ -44,3 +44,8 @@ foreach(preset IN LISTS presets)
     get_filename_component(name "${preset}" NAME_WE)
     pbr_cli_test(preset_${name} 0 "f = " brdf eval --material ${name} --wi 0,0,1 --wo 0.6,0,0.8)
 endforeach()
+# README command 1 without a display: the default scene rendered headless, and the path printed.
+add_test(NAME cli_default_headless
+         COMMAND sh -c "env -u DISPLAY -u WAYLAND_DISPLAY \"$0\" && test -s \"$(dirname \"$0\")/default.png\""
+                 $<TARGET_FILE:pbrview>)
+set_tests_properties(cli_default_headless PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*default.png")
