@@ -1,10 +1,9 @@
 // prefilter.frag — one face and mip of the prefiltered specular cube of the split-sum
 // approximation (Karis 2013, "Real Shading in Unreal Engine 4", eq. 4 and listing 2): with the
 // view, normal and reflection taken equal (V = N = R), the radiance is averaged over GGX
-// half-vectors drawn with the shared NDF sampler (shared/warp.glsl), weighted by NoL.
-// Filtered importance sampling (Krivanek & Colbert 2008, eq. 13): each sample reads the source
-// mip whose texel solid angle matches the sample's share 1 / (N pdf) of the sphere, so a few dozen
-// samples give a smooth result without fireflies from small bright sources.
+// the lobe D(h) NoL with the shared GGX term (shared/microfacet.glsl). Both paths below are
+// deterministic quadratures rather than importance sampling, so small bright lights neither
+// sparkle nor leak.
 #include "../shared/bridge.glsl"
 #include "../shared/microfacet.glsl"
 #include "../shared/warp.glsl"
@@ -16,13 +15,13 @@ uniform float uSize;            // this mip's face size
 uniform float uSourceSize;      // uEnvCube's base face size
 uniform float uSourceMaxLod;    // uEnvCube's last mip
 uniform float uPerceptualRoughness;
-uniform int uSampleCount;
+uniform int uGridSize;
+uniform int uTailSourceSize;  // > 0: add the lobe's tail outside the window from this mip
 // > 0: integrate exactly over every texel of mip uExactSourceLevel (face size uExactSourceSize)
 // instead of sampling: rough lobes are wide enough for a low mip, and the sum cannot miss or
 // over-blur a small bright light (Monte Carlo with FIS was 40% off on a studio map's dark side).
 uniform int uExactSourceSize;
 uniform int uExactSourceLevel;
-uniform float uLodBias;
 
 out vec4 fragColor;
 
@@ -56,31 +55,54 @@ void main() {
         fragColor = vec4(total / max(totalWeight, 1e-30f), 1.0f);
         return;
     }
+    // Narrow lobes: a deterministic quadrature on the tangent plane at N over the lobe's support,
+    // L = normalize(N + x T + y B) on a uGridSize^2 grid over |x|, |y| <= tan(2 atan(8 alpha))
+    // (the half-vector cone tan(theta_h) <= 8 alpha holds 98.5% of the GGX NDF's projected
+    // mass), dOmega = dx dy / (1 + x^2 + y^2)^(3/2), each point read from the mip whose texel
+    // matches the grid spacing. Importance sampling with FIS was measured 74-130% off on dark
+    // texels beside the studio map's small lights (tail samples read whole-face mips).
     vec3 T = orthonormalTangent(N);
     vec3 B = cross(N, T);
-    float sourceTexel = cubeTexelSolidAngle(uSourceSize);
-    // FIS gives a tail sample (low pdf) a coarse mip that spans a whole face, which smears a
-    // bright light into the dark parts of the lobe's support (measured: 130% too bright on the
-    // studio map's dark side at roughness 0.16). Tail samples read at most 2 mips above the
-    // lobe peak's: more variance, far less bias.
-    float peakSolidAngle = 1.0f / (float(uSampleCount) * D_GGX(1.0f, alpha) * 0.25f);
-    float maxLod = 0.5f * log2(peakSolidAngle / sourceTexel) + uLodBias + 2.0f;
+    float halfWidth = min(tan(2.0f * atan(8.0f * alpha)), 4.0f);
+    float spacing = 2.0f * halfWidth / float(uGridSize);
+    float sourceTexel = 2.0f / uSourceSize;  // a base-level texel's width on the unit-distance face
+    float lod = clamp(log2(spacing / sourceTexel), 0.0f, uSourceMaxLod);
     vec3 sum = vec3(0.0f);
     float weight = 0.0f;
-    for (int i = 0; i < uSampleCount; ++i) {
-        vec3 m = sampleGgxNdf(hammersley(uint(i), uint(uSampleCount)), alpha, alpha);
-        vec3 H = m.x * T + m.y * B + m.z * N;
-        vec3 L = 2.0f * dot(N, H) * H - N;
-        float NoL = dot(N, L);
-        if (NoL <= 0.0f) continue;
-        // pdf of L for NDF sampling with V = N (so VoH = NoH): D NoH / (4 VoH) = D / 4.
-        float pdf = D_GGX(m.z, alpha) * 0.25f;
-        float sampleSolidAngle = 1.0f / (float(uSampleCount) * pdf);
-        // Krivanek & Colbert 2008 eq. 13, with their +1 bias for the mip chain's box filter.
-        float lod = clamp(0.5f * log2(sampleSolidAngle / sourceTexel) + uLodBias, 0.0f,
-                          clamp(maxLod, 0.0f, uSourceMaxLod));
-        sum += textureLod(uEnvCube, L, lod).rgb * NoL;
-        weight += NoL;
+    for (int j = 0; j < uGridSize; ++j) {
+        for (int i = 0; i < uGridSize; ++i) {
+            float x = -halfWidth + (float(i) + 0.5f) * spacing;
+            float y = -halfWidth + (float(j) + 0.5f) * spacing;
+            float r2 = 1.0f + x * x + y * y;
+            vec3 L = normalize(N + x * T + y * B);
+            float NoL = inversesqrt(r2);
+            float NoH = dot(N, normalize(N + L));
+            float w = D_GGX(NoH, alpha) * NoL * spacing * spacing / (r2 * sqrt(r2));
+            sum += textureLod(uEnvCube, L, lod).rgb * w;
+            weight += w;
+        }
     }
-    fragColor = vec4(weight > 0.0f ? sum / weight : textureLod(uEnvCube, N, 0.0f).rgb, 1.0f);
+    // The GGX tail outside the window (1.5% of the NDF's mass, but it reaches lights far
+    // brighter than the surroundings): summed over every texel of the coarse mip, as the exact
+    // path does, skipping the window's texels.
+    if (uTailSourceSize > 0) {
+        float tailLod = float(uExactSourceLevel);
+        for (int face = 0; face < 6; ++face) {
+            for (int j = 0; j < uTailSourceSize; ++j) {
+                for (int i = 0; i < uTailSourceSize; ++i) {
+                    vec2 st = (vec2(float(i), float(j)) + 0.5f) / float(uTailSourceSize);
+                    vec3 L = cubeFaceDirection(face, st);
+                    float NoL = dot(N, L);
+                    if (NoL <= 0.0f) continue;
+                    vec2 plane = vec2(dot(L, T), dot(L, B)) / NoL;
+                    if (max(abs(plane.x), abs(plane.y)) <= halfWidth) continue;
+                    float NoH = dot(N, normalize(N + L));
+                    float w = D_GGX(NoH, alpha) * NoL * texelSolidAngle(i, j, uTailSourceSize);
+                    sum += textureLod(uEnvCube, L, tailLod).rgb * w;
+                    weight += w;
+                }
+            }
+        }
+    }
+    fragColor = vec4(sum / max(weight, 1e-30f), 1.0f);
 }

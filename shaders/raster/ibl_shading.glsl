@@ -6,8 +6,9 @@
 // [2] Kulla & Conty 2017: multiple scattering, albedo F_ms (1 - E(NoV)), near-diffuse angular shape.
 // [3] McAuley 2019 / Filament: the bent reflection vector for anisotropic GGX.
 // [4] Filament "solid sphere" refraction model for the transmitted lookup.
-// [5] Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", sec. 4.9.3 and listings 22 and 26:
-//     dominant directions of the specular and of the Disney diffuse lobe.
+// [5] Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", sec. 4.9.3 and listing 26: the
+//     dominant direction of the Disney diffuse lobe. (Their specular dominant direction,
+//     listing 22, was measured too: it raised relMAE against the tracer on 6 of 8 opaque presets.)
 // Includers define msTableTexel and include shared/bsdf.glsl first.
 #ifndef PBR_RASTER_IBL_SHADING_GLSL
 #define PBR_RASTER_IBL_SHADING_GLSL
@@ -52,13 +53,6 @@ vec3 diffuseDominantDirection(vec3 N, vec3 V, float NoV, float alpha) {
     float b = -0.511705f * alpha + 0.755868f;
     float t = saturate((NoV * a + b) * alpha);
     return normalize(mix(N, V, t));
-}
-
-// The GGX lobe's peak leans from R toward N as roughness grows (the off-specular peak) [5,
-// listing 22].
-vec3 specularDominantDirection(vec3 N, vec3 R, float alpha) {
-    float smoothness = saturate(1.0f - alpha);
-    return normalize(mix(N, R, smoothness * (sqrt(smoothness) + alpha)));
 }
 
 vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss) {

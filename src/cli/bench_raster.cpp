@@ -40,8 +40,8 @@ struct BenchOptions {
 
 double coldStartMs(const BenchOptions& o, std::vector<double>& all) {
     std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
-    std::filesystem::path out =
-        std::filesystem::temp_directory_path() / ("pbrview_bench_" + std::to_string(getpid()) + ".png");
+    std::filesystem::path out = std::filesystem::temp_directory_path() /
+                                ("pbrview_bench_" + std::to_string(getpid()) + ".png");
     std::string command = "'" + self.string() + "' render --size 512x512 --backend " + o.backend +
                           " --out '" + out.string() + "' > /dev/null 2>&1";
     for (int i = 0; i < o.runs; ++i) {
@@ -107,12 +107,14 @@ void run(const BenchOptions& o) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
     std::printf("\n| measurement | median | target | runs |\n|---|---|---|---|\n");
-    std::printf("| cold start `pbrview render --size 512x512` (process to PNG) | %.0f ms | <= 500 ms "
-                "| %d |\n",
-                coldMedian, o.runs);
-    std::printf("| IBL precompute, %dx%d environment (cube, prefilter, irradiance) | %.0f ms | <= "
-                "200 ms | %d |\n",
-                env.width, env.height, median(bake), o.runs);
+    std::printf(
+        "| cold start `pbrview render --size 512x512` (process to PNG) | %.0f ms | <= 500 ms "
+        "| %d |\n",
+        coldMedian, o.runs);
+    std::printf(
+        "| IBL precompute, %dx%d environment (cube, prefilter, irradiance) | %.0f ms | <= "
+        "200 ms | %d |\n",
+        env.width, env.height, median(bake), o.runs);
     std::printf("| Renderer construction (programs + DFG/sheen/coat LUTs) | %.0f ms | - | 1 |\n",
                 constructMs);
     std::printf("| frame: draw() at %dx%d, 4x MSAA, sphere | %.1f ms | <= 33 ms | %d |\n", width,
@@ -122,8 +124,9 @@ void run(const BenchOptions& o) {
 void setup(CLI::App& bench) {
     auto options = std::make_shared<BenchOptions>();
     CLI::App* cmd = bench.add_subcommand(
-        "raster", "Rasterizer timings: cold start of `pbrview render` 512x512, IBL precompute, "
-                  "frame time at 1280x720 (median of the runs)");
+        "raster",
+        "Rasterizer timings: cold start of `pbrview render` 512x512, IBL precompute, "
+        "frame time at 1280x720 (median of the runs)");
     cmd->add_option("--backend", options->backend, "osmesa (default) | egl");
     cmd->add_option("--runs", options->runs, "cold starts and precomputes to time (default 5)")
         ->check(CLI::Range(1, 100));

@@ -26,12 +26,12 @@ namespace {
 const char* const kHelp =
     "Export the split-sum IBL precompute of an environment into DIR (created if missing):\n"
     "  dfg.exr      N x N (N = 32): x = NoV = (i + 0.5) / N left to right, y = perceptual\n"
-    "               roughness = (j + 0.5) / N from the top row (j = 0) to the bottom row;\n"
+    "               roughness = j / (N - 1), 0 in the top row to 1 in the bottom row;\n"
     "               R = scale A on F0, G = bias B (Karis 2013, single scattering, F = F0 A + B),\n"
     "               B = 0, A = 1.\n"
     "  diffuse.exr  same axes: R = Burley diffuse albedo, G = subsurface (Hanrahan-Krueger-like)\n"
     "               albedo, B = sheen albedo per unit sheen colour, A = 1.\n"
-    "  clearcoat.exr  x = NoV as above, y = clearcoatGloss (j + 0.5) / N top to bottom;\n"
+    "  clearcoat.exr  x = NoV as above, y = clearcoatGloss j / (N - 1) top to bottom;\n"
     "               R = clearcoat albedo (F0 0.04 included), G = B = 0, A = 1.\n"
     "  energy.exr   32 x 32 Kulla-Conty table of the multiple-scattering term: x = NoV =\n"
     "               (i + 0.5) / 32, y = roughness j / 31 top to bottom; R = E_ss(NoV), G = E_avg.\n"
@@ -112,10 +112,10 @@ void run(const std::string& envName, const std::string& outDir, const std::strin
         out << text;
         if (!out) throw Error(tmp.string() + ": write failed");
     });
-    std::printf("pbrview ibl: %s (%dx%d) -> %s: dfg.exr diffuse.exr clearcoat.exr energy.exr, "
-                "%d x 6 specular faces, 6 irradiance faces, sh.json\n",
-                envName.c_str(), equirect.width, equirect.height, outDir.c_str(),
-                maps.prefilterLevels);
+    std::printf(
+        "pbrview ibl: %s (%dx%d) -> %s: dfg.exr diffuse.exr clearcoat.exr energy.exr, "
+        "%d x 6 specular faces, 6 irradiance faces, sh.json\n",
+        envName.c_str(), equirect.width, equirect.height, outDir.c_str(), maps.prefilterLevels);
 }
 
 void setup(CLI::App& app) {

@@ -23,7 +23,9 @@ Backend parseBackend(const std::string& name) {
     throw Error("backend '" + name + "' is unknown (use osmesa or egl)");
 }
 
-const char* backendName(Backend backend) { return backend == Backend::Egl ? "egl" : "osmesa"; }
+const char* backendName(Backend backend) {
+    return backend == Backend::Egl ? "egl" : "osmesa";
+}
 
 Context::~Context() {
     if (g_loadedContext == this) g_loadedContext = nullptr;

@@ -20,7 +20,7 @@ constexpr int kGlMajor = 4;
 constexpr int kGlMinor = 5;
 
 class Context {
-public:
+  public:
     virtual ~Context();
     Context(const Context&) = delete;
     Context& operator=(const Context&) = delete;
@@ -33,7 +33,7 @@ public:
     // e.g. "OSMesa: llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6".
     std::string description() const;
 
-protected:
+  protected:
     Context() = default;
     virtual void bind() = 0;  // the backend's own make-current
 };

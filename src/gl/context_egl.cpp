@@ -18,7 +18,8 @@ namespace pbr::gl {
 
 namespace {
 
-const char* const kEglHint = "install the Debian packages libegl1 and libegl-mesa0 (libegl-dev to build)";
+const char* const kEglHint =
+    "install the Debian packages libegl1 and libegl-mesa0 (libegl-dev to build)";
 
 bool hasExtension(const char* list, const char* name) {
     if (!list) return false;
@@ -29,12 +30,12 @@ bool hasExtension(const char* list, const char* name) {
 }
 
 class EglContextImpl final : public Context {
-public:
+  public:
     EglContextImpl() {
         library_ = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
         if (!library_) throw Error(std::string("EGL backend: libEGL.so.1 not found; ") + kEglHint);
-        getProcAddress_ = reinterpret_cast<decltype(&eglGetProcAddress)>(
-            dlsym(library_, "eglGetProcAddress"));
+        getProcAddress_ =
+            reinterpret_cast<decltype(&eglGetProcAddress)>(dlsym(library_, "eglGetProcAddress"));
         if (!getProcAddress_) fail("libEGL lacks eglGetProcAddress");
         auto getDisplay = load<decltype(&eglGetDisplay)>("eglGetDisplay");
         auto queryString = load<decltype(&eglQueryString)>("eglQueryString");
@@ -54,8 +55,8 @@ public:
             display_ = getDisplay(EGL_DEFAULT_DISPLAY);
         } else if (getPlatformDisplay &&
                    hasExtension(clientExtensions, "EGL_EXT_platform_device")) {
-            auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(
-                getProcAddress_("eglQueryDevicesEXT"));
+            auto queryDevices =
+                reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(getProcAddress_("eglQueryDevicesEXT"));
             EGLDeviceEXT devices[8];
             EGLint count = 0;
             if (queryDevices && queryDevices(8, devices, &count) && count > 0)
@@ -63,8 +64,8 @@ public:
         }
         if (display_ == EGL_NO_DISPLAY && getPlatformDisplay &&
             hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless"))
-            display_ = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                          nullptr);
+            display_ =
+                getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
         if (display_ == EGL_NO_DISPLAY) fail("no EGL display (no device, no surfaceless platform)");
         EGLint major = 0, minor = 0;
         if (!initialize(display_, &major, &minor)) {
@@ -98,13 +99,13 @@ public:
         return reinterpret_cast<void*>(getProcAddress_(name));
     }
 
-protected:
+  protected:
     void bind() override {
         if (!makeCurrent_(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
             throw Error("EGL backend: eglMakeCurrent failed");
     }
 
-private:
+  private:
     template <typename F>
     F load(const char* name) {
         void* p = dlsym(library_, name);
@@ -119,7 +120,8 @@ private:
 
     void release() {
         if (display_ != EGL_NO_DISPLAY) {
-            if (makeCurrent_) makeCurrent_(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+            if (makeCurrent_)
+                makeCurrent_(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
             if (context_ != EGL_NO_CONTEXT) destroyContext_(display_, context_);
             terminate_(display_);
         }
@@ -140,6 +142,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Context> createEglContext() { return std::make_unique<EglContextImpl>(); }
+std::unique_ptr<Context> createEglContext() {
+    return std::make_unique<EglContextImpl>();
+}
 
 }  // namespace pbr::gl

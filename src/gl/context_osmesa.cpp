@@ -14,26 +14,34 @@ namespace {
 const char* const kOSMesaHint = "install the Debian package libosmesa6 (libosmesa6-dev to build)";
 
 class OSMesaContextImpl final : public Context {
-public:
+  public:
     OSMesaContextImpl() {
         library_ = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
         if (!library_) library_ = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
-        if (!library_) throw Error(std::string("OSMesa backend: libOSMesa not found; ") + kOSMesaHint);
-        createContext_ = symbol<decltype(&OSMesaCreateContextAttribs)>("OSMesaCreateContextAttribs");
+        if (!library_)
+            throw Error(std::string("OSMesa backend: libOSMesa not found; ") + kOSMesaHint);
+        createContext_ =
+            symbol<decltype(&OSMesaCreateContextAttribs)>("OSMesaCreateContextAttribs");
         makeCurrent_ = symbol<decltype(&OSMesaMakeCurrent)>("OSMesaMakeCurrent");
         destroyContext_ = symbol<decltype(&OSMesaDestroyContext)>("OSMesaDestroyContext");
         getProcAddress_ = symbol<decltype(&OSMesaGetProcAddress)>("OSMesaGetProcAddress");
-        const int attributes[] = {OSMESA_FORMAT,       OSMESA_RGBA,
-                                  OSMESA_DEPTH_BITS,   0,
-                                  OSMESA_PROFILE,      OSMESA_CORE_PROFILE,
-                                  OSMESA_CONTEXT_MAJOR_VERSION, kGlMajor,
-                                  OSMESA_CONTEXT_MINOR_VERSION, kGlMinor,
+        const int attributes[] = {OSMESA_FORMAT,
+                                  OSMESA_RGBA,
+                                  OSMESA_DEPTH_BITS,
+                                  0,
+                                  OSMESA_PROFILE,
+                                  OSMESA_CORE_PROFILE,
+                                  OSMESA_CONTEXT_MAJOR_VERSION,
+                                  kGlMajor,
+                                  OSMESA_CONTEXT_MINOR_VERSION,
+                                  kGlMinor,
                                   0};
         context_ = createContext_(attributes, nullptr);
         if (!context_) {
             dlclose(library_);
-            throw Error("OSMesa backend: no OpenGL 4.5 core context (Mesa 20 or newer is needed); " +
-                        std::string(kOSMesaHint));
+            throw Error(
+                "OSMesa backend: no OpenGL 4.5 core context (Mesa 20 or newer is needed); " +
+                std::string(kOSMesaHint));
         }
     }
 
@@ -46,7 +54,7 @@ public:
         return reinterpret_cast<void*>(getProcAddress_(name));
     }
 
-protected:
+  protected:
     void bind() override {
         // OSMesa needs a colour buffer to be current; all rendering goes to framebuffer objects,
         // so one pixel is enough.
@@ -54,13 +62,14 @@ protected:
             throw Error("OSMesa backend: OSMesaMakeCurrent failed");
     }
 
-private:
+  private:
     template <typename F>
     F symbol(const char* name) {
         void* p = dlsym(library_, name);
         if (!p) {
             dlclose(library_);
-            throw Error(std::string("OSMesa backend: libOSMesa lacks ") + name + "; " + kOSMesaHint);
+            throw Error(std::string("OSMesa backend: libOSMesa lacks ") + name + "; " +
+                        kOSMesaHint);
         }
         return reinterpret_cast<F>(p);
     }
@@ -76,6 +85,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Context> createOSMesaContext() { return std::make_unique<OSMesaContextImpl>(); }
+std::unique_ptr<Context> createOSMesaContext() {
+    return std::make_unique<OSMesaContextImpl>();
+}
 
 }  // namespace pbr::gl

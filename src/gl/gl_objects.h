@@ -10,7 +10,7 @@ namespace pbr::gl {
 
 template <void (*Delete)(GLuint)>
 class Handle {
-public:
+  public:
     Handle() = default;
     explicit Handle(GLuint id) : id_(id) {}
     ~Handle() { reset(); }
@@ -31,16 +31,26 @@ public:
         id_ = 0;
     }
 
-private:
+  private:
     GLuint id_ = 0;
 };
 
 namespace detail {
-inline void deleteTexture(GLuint id) { glDeleteTextures(1, &id); }
-inline void deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
-inline void deleteRenderbuffer(GLuint id) { glDeleteRenderbuffers(1, &id); }
-inline void deleteBuffer(GLuint id) { glDeleteBuffers(1, &id); }
-inline void deleteVertexArray(GLuint id) { glDeleteVertexArrays(1, &id); }
+inline void deleteTexture(GLuint id) {
+    glDeleteTextures(1, &id);
+}
+inline void deleteFramebuffer(GLuint id) {
+    glDeleteFramebuffers(1, &id);
+}
+inline void deleteRenderbuffer(GLuint id) {
+    glDeleteRenderbuffers(1, &id);
+}
+inline void deleteBuffer(GLuint id) {
+    glDeleteBuffers(1, &id);
+}
+inline void deleteVertexArray(GLuint id) {
+    glDeleteVertexArrays(1, &id);
+}
 }  // namespace detail
 
 using Texture = Handle<detail::deleteTexture>;

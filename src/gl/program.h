@@ -11,12 +11,12 @@
 namespace pbr::gl {
 
 struct ShaderStage {
-    GLenum type;                  // GL_VERTEX_SHADER, GL_FRAGMENT_SHADER, ...
+    GLenum type;                 // GL_VERTEX_SHADER, GL_FRAGMENT_SHADER, ...
     std::filesystem::path path;  // relative to shaders/ or absolute
 };
 
 class Program {
-public:
+  public:
     Program() = default;
     // Compiles and links; throws pbr::Error (exit 1: a broken shader is a bug, not bad input)
     // whose message holds the driver log with original file names and lines.
@@ -38,7 +38,7 @@ public:
     void set(const char* name, const glm::mat4& m) const;
     void set(const char* name, const glm::mat3& m) const;
 
-private:
+  private:
     GLuint id_ = 0;
 };
 

@@ -50,8 +50,8 @@ struct Assembler {
             if (std::regex_match(line, match, includeLine)) {
                 append(path.parent_path() / match[1].str(), where);
                 // GLSL 4.50 sec. 3.3: after `#line L S` the next line is line L of string S.
-                source.text += "#line " + std::to_string(lineNumber + 1) + " " +
-                               std::to_string(id) + "\n";
+                source.text +=
+                    "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(id) + "\n";
                 continue;
             }
             if (std::regex_match(line, versionLine))

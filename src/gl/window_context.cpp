@@ -14,8 +14,9 @@ std::unique_ptr<WindowContext> WindowContext::create(int width, int height,
                                                      const std::string& title, bool visible,
                                                      int samples) {
     if (g_windowCount == 0 && !glfwInit())
-        throw Error("GLFW: cannot initialise (no display? set DISPLAY, or use `pbrview render` "
-                    "with --backend osmesa|egl for headless work)");
+        throw Error(
+            "GLFW: cannot initialise (no display? set DISPLAY, or use `pbrview render` "
+            "with --backend osmesa|egl for headless work)");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, kGlMajor);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, kGlMinor);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -38,13 +39,17 @@ WindowContext::~WindowContext() {
     if (--g_windowCount == 0) glfwTerminate();
 }
 
-void WindowContext::swapBuffers() { glfwSwapBuffers(window_); }
+void WindowContext::swapBuffers() {
+    glfwSwapBuffers(window_);
+}
 
 // glfwGetProcAddress answers for the context current on this thread, which bind() made ours.
 void* WindowContext::procAddress(const char* name) const {
     return reinterpret_cast<void*>(glfwGetProcAddress(name));
 }
 
-void WindowContext::bind() { glfwMakeContextCurrent(window_); }
+void WindowContext::bind() {
+    glfwMakeContextCurrent(window_);
+}
 
 }  // namespace pbr::gl

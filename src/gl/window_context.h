@@ -13,7 +13,7 @@ struct GLFWwindow;
 namespace pbr::gl {
 
 class WindowContext final : public Context {
-public:
+  public:
     // Throws pbr::Error when GLFW cannot open a display or a 4.5 core context. `samples` is the
     // default framebuffer's MSAA sample count (0 = none). Current on return.
     static std::unique_ptr<WindowContext> create(int width, int height, const std::string& title,
@@ -24,10 +24,10 @@ public:
     void swapBuffers();
     void* procAddress(const char* name) const override;
 
-protected:
+  protected:
     void bind() override;
 
-private:
+  private:
     explicit WindowContext(GLFWwindow* window) : window_(window) {}
     GLFWwindow* window_;
 };

@@ -51,8 +51,8 @@ float prefilterLevelRoughness(int level, int levels) {
 IblBaker::IblBaker()
     : toCube_({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
                {GL_FRAGMENT_SHADER, "ibl/equirect_to_cube.frag"}}),
-      prefilter_({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
-                  {GL_FRAGMENT_SHADER, "ibl/prefilter.frag"}}),
+      prefilter_(
+          {{GL_VERTEX_SHADER, "ibl/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "ibl/prefilter.frag"}}),
       irradiance_({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
                    {GL_FRAGMENT_SHADER, "ibl/irradiance.frag"}}) {}
 
@@ -96,8 +96,8 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     toCube_.set("uEquirect", 0);
     glBindTextureUnit(0, maps.equirect.id());
     // A cube face spans 90 degrees = a quarter of the equirect's width.
-    float sourceLod =
-        std::max(0.0f, std::log2(static_cast<float>(equirect.width) / (4.0f * static_cast<float>(settings.cubeSize))));
+    float sourceLod = std::max(0.0f, std::log2(static_cast<float>(equirect.width) /
+                                               (4.0f * static_cast<float>(settings.cubeSize))));
     toCube_.set("uSourceLod", sourceLod);
     drawFaces(fbo.id(), maps.cube.id(), 0, settings.cubeSize, toCube_);
     glGenerateTextureMipmap(maps.cube.id());
@@ -114,21 +114,18 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     for (int level = 0; level < maps.prefilterLevels; ++level) {
         float roughness = prefilterLevelRoughness(level, maps.prefilterLevels);
         prefilter_.set("uPerceptualRoughness", roughness);
-        // Krivanek & Colbert's +1 lod bias (their box-filtered mip chain).
-        prefilter_.set("uLodBias", 1.0f);
-        // Lobes at least as wide as roughness exactRoughness are summed over a 32^2 mip.
+        // Lobes at least as wide as roughness prefilterExactRoughness are summed over a 32^2 mip.
         bool exact = roughness >= settings.prefilterExactRoughness;
         int sourceLevel = 0;
         while ((settings.cubeSize >> sourceLevel) > settings.irradianceSourceSize) ++sourceLevel;
-        prefilter_.set("uExactSourceSize", exact ? std::max(1, settings.cubeSize >> sourceLevel) : 0);
+        prefilter_.set("uExactSourceSize",
+                       exact ? std::max(1, settings.cubeSize >> sourceLevel) : 0);
         prefilter_.set("uExactSourceLevel", sourceLevel);
-        // Each level has a quarter of the texels of the one above, so four times the samples
-        // keep every level's cost equal; more samples let FIS read finer source mips (less
-        // over-blur of small bright lights, the bias of Krivanek & Colbert's filter).
-        int samples = settings.prefilterSamples << std::min(2 * std::max(level - 1, 0), 16);
-        prefilter_.set("uSampleCount", std::min(samples, settings.prefilterMaxSamples));
-        drawFaces(fbo.id(), maps.prefiltered.id(), level, std::max(1, settings.prefilterSize >> level),
-                  prefilter_);
+        prefilter_.set("uGridSize", settings.prefilterGridSize);
+        bool tail = !exact && roughness >= settings.prefilterTailRoughness;
+        prefilter_.set("uTailSourceSize", tail ? std::max(1, settings.cubeSize >> sourceLevel) : 0);
+        drawFaces(fbo.id(), maps.prefiltered.id(), level,
+                  std::max(1, settings.prefilterSize >> level), prefilter_);
     }
 
     // 3. Irradiance / pi.

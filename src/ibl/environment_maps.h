@@ -16,11 +16,12 @@ struct IblSettings {
     int cubeSize = 256;
     int prefilterSize = 128;
     int prefilterLevels = 6;  // roughness of level i: prefilterLevelRoughness
-    int prefilterSamples = 512;  // at level 1; x4 per level below
-    int prefilterMaxSamples = 2048;
+    // Narrower lobes: a gridSize^2 quadrature over the lobe's support (prefilter.frag).
+    int prefilterGridSize = 24;
     // Levels of at least this roughness are integrated exactly over the irradianceSourceSize
     // mip (prefilter.frag); the narrower ones by filtered importance sampling.
     float prefilterExactRoughness = 0.3f;
+    float prefilterTailRoughness = 0.1f;
     int irradianceSize = 16;
     // Irradiance sums every texel of the cube mip of this face size (irradiance.frag); a 32^2 mip
     // has 3.6 degree texels, far below the cosine kernel's width.
@@ -42,11 +43,11 @@ struct EnvironmentMaps {
 
 // Holds the compiled precompute programs, so that a second environment costs only the passes.
 class IblBaker {
-public:
+  public:
     IblBaker();  // needs a current context
     EnvironmentMaps bake(const Image& equirect, const IblSettings& settings = {}) const;
 
-private:
+  private:
     gl::Program toCube_, prefilter_, irradiance_;
 };
 

@@ -34,7 +34,9 @@ ShCoefficients computeIrradianceSh(const Image& equirect) {
             glm::vec3 d = shading::equirectDirectionFromUv(glm::vec2(u, v));
             std::array<float, 9> basis = shBasis(d);
             glm::dvec3 radiance(glm::vec3(equirect.at(x, y)));
-            for (int k = 0; k < 9; ++k) sum[static_cast<size_t>(k)] += radiance * (static_cast<double>(basis[static_cast<size_t>(k)]) * dOmega);
+            for (int k = 0; k < 9; ++k)
+                sum[static_cast<size_t>(k)] +=
+                    radiance * (static_cast<double>(basis[static_cast<size_t>(k)]) * dOmega);
         }
     }
     // R&H eq. 8 band factors A_l, and the 1 / pi of E / pi.

@@ -22,8 +22,8 @@ GpuLuts computeLutsGpu(const LutSettings& settings, GLuint msTable) {
     luts.size = settings.size;
     luts.dfg = lutTexture(settings.size);
     luts.coat = lutTexture(settings.size);
-    gl::Program program({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
-                         {GL_FRAGMENT_SHADER, "ibl/lut.frag"}});
+    gl::Program program(
+        {{GL_VERTEX_SHADER, "ibl/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "ibl/lut.frag"}});
     gl::Framebuffer fbo = gl::createFramebuffer();
     glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, luts.dfg.id(), 0);
     glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT1, luts.coat.id(), 0);

@@ -14,8 +14,8 @@
 namespace pbr::ibl {
 
 struct LutSettings {
-    // 32 x 32 texels at 256 Hammersley points: against 128 x 128 at 4096 points the DFG scale+bias
-    // differs by < 2e-3 after bilinear lookup (tests/raster/lut_test.cpp measures it).
+    // 32 x 32 texels at 256 Hammersley points: against 4096 points the DFG scale + bias differs
+    // by at most 4.2e-3 (tests/ibl/lut_test.cpp measures it).
     int size = 32;
     int samples = 256;
 };

@@ -18,8 +18,12 @@ Image readLayer(GLuint texture, int level, int layer) {
 
 }  // namespace
 
-Image readTexture2D(GLuint texture, int level) { return readLayer(texture, level, 0); }
+Image readTexture2D(GLuint texture, int level) {
+    return readLayer(texture, level, 0);
+}
 
-Image readCubeFace(GLuint texture, int face, int level) { return readLayer(texture, level, face); }
+Image readCubeFace(GLuint texture, int face, int level) {
+    return readLayer(texture, level, face);
+}
 
 }  // namespace pbr::ibl

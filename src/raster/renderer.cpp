@@ -86,8 +86,9 @@ void Renderer::setModel(const Mesh& mesh) {
     const GLuint buffers[] = {positions_.id(), normals_.id(), uvs_.id(), tangents_.id()};
     const GLint sizes[] = {3, 3, 2, 4};
     for (GLuint i = 0; i < 4; ++i) {
-        glVertexArrayVertexBuffer(vao, i, buffers[i], 0,
-                                  static_cast<GLsizei>(static_cast<size_t>(sizes[i]) * sizeof(float)));
+        glVertexArrayVertexBuffer(
+            vao, i, buffers[i], 0,
+            static_cast<GLsizei>(static_cast<size_t>(sizes[i]) * sizeof(float)));
         glVertexArrayAttribFormat(vao, i, sizes[i], GL_FLOAT, GL_FALSE, 0);
         glVertexArrayAttribBinding(vao, i, i);
         glEnableVertexArrayAttrib(vao, i);
@@ -177,7 +178,8 @@ Image Renderer::render(const Scene& scene, const RenderSettings& settings) {
         target_->height = height;
         target_->samples = samples;
         target_->color = gl::createRenderbuffer();
-        glNamedRenderbufferStorageMultisample(target_->color.id(), samples, GL_RGBA32F, width, height);
+        glNamedRenderbufferStorageMultisample(target_->color.id(), samples, GL_RGBA32F, width,
+                                              height);
         target_->depth = gl::createRenderbuffer();
         glNamedRenderbufferStorageMultisample(target_->depth.id(), samples, GL_DEPTH_COMPONENT24,
                                               width, height);

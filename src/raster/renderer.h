@@ -29,7 +29,7 @@ struct RenderSettings {
 };
 
 class Renderer {
-public:
+  public:
     // Needs a current OpenGL 4.5 context (gl::Context::makeCurrent) for its whole life.
     explicit Renderer(const ibl::LutSettings& lutSettings = {});
     ~Renderer();
@@ -54,7 +54,7 @@ public:
     const ibl::GpuLuts& luts() const { return luts_; }
     GLuint msTableTexture() const { return msTable_.id(); }
 
-private:
+  private:
     gl::Program shading_, background_;
     gl::Texture msTable_;
     ibl::GpuLuts luts_;

@@ -103,8 +103,8 @@ Outputs evaluateCpu(const Inputs& in) {
     Outputs out;
     for (auto& t : out.target) t.resize(kSize * kSize);
     for (size_t k = 0; k < out.target[0].size(); ++k) {
-        vec4 a = in.texture[0][k], b = in.texture[1][k], c = in.texture[2][k],
-             d = in.texture[3][k], e = in.texture[4][k], f = in.texture[5][k];
+        vec4 a = in.texture[0][k], b = in.texture[1][k], c = in.texture[2][k], d = in.texture[3][k],
+             e = in.texture[4][k], f = in.texture[5][k];
         Material m = makeDefaultMaterial();
         m.roughness = a.w;
         m.metallic = b.w;
@@ -125,15 +125,16 @@ Outputs evaluateCpu(const Inputs& in) {
         out.target[1][k] = vec4(tonemapAcesFitted(vec3(f)), uv.x);
         out.target[2][k] = vec4(tonemapPbrNeutral(vec3(f)), uv.y);
         vec2 dfg = integrateDfg(std::abs(wo.z), a.w, 8);
-        out.target[3][k] = vec4(dfg.x, dfg.y, srgbEncode(saturate(f.w)), ggxEss(std::abs(wo.z), a.w));
+        out.target[3][k] =
+            vec4(dfg.x, dfg.y, srgbEncode(saturate(f.w)), ggxEss(std::abs(wo.z), a.w));
     }
     return out;
 }
 
 Outputs evaluateGpu(const Inputs& in) {
     auto context = gl::createHeadlessContext(gl::Backend::OSMesa);
-    gl::Program program({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
-                         {GL_FRAGMENT_SHADER, PBR_TEST_PARITY_FRAG}});
+    gl::Program program(
+        {{GL_VERTEX_SHADER, "ibl/fullscreen.vert"}, {GL_FRAGMENT_SHADER, PBR_TEST_PARITY_FRAG}});
     gl::Texture ms = ibl::uploadMsTable();
     std::vector<gl::Texture> inputs;
     program.use();
@@ -219,11 +220,12 @@ TEST(Parity, SharedSourcesAgreeOnGpuAndCpu) {
                     worstK = k;
                 }
             }
-            std::printf("%-11s max relative error %.3g; worst error/tolerance %.3g, %d outliers "
-                        "(input %zu: cpu %.7g gpu %.7g)\n",
-                        names[t][c], worstPlain, worst, outliers, worstK,
-                        static_cast<double>(cpu.target[t][worstK][c]),
-                        static_cast<double>(gpu.target[t][worstK][c]));
+            std::printf(
+                "%-11s max relative error %.3g; worst error/tolerance %.3g, %d outliers "
+                "(input %zu: cpu %.7g gpu %.7g)\n",
+                names[t][c], worstPlain, worst, outliers, worstK,
+                static_cast<double>(cpu.target[t][worstK][c]),
+                static_cast<double>(gpu.target[t][worstK][c]));
             if (t == 0) {
                 // OPEN (issue 3 report): 89 of 65536 BSDF values (0.14%) exceed the bound, worst
                 // 2.2% (input 24753: metallic 1, roughness 0.023, clearcoat 0.12 at gloss 0.04,

@@ -19,7 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 class ShaderFiles : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() / ("pbrview-shader-include-" + std::to_string(getpid()));
         fs::create_directories(dir_ / "lib");
@@ -46,9 +46,9 @@ protected:
 
 const char* const kMain =
     "#include \"lib/inc.glsl\"\n"   // line 1
-    "out vec4 fragColor;\n"          // line 2
-    "void main() {\n"                // line 3
-    "    fragColor = vec4(f());\n"   // line 4
+    "out vec4 fragColor;\n"         // line 2
+    "void main() {\n"               // line 3
+    "    fragColor = vec4(f());\n"  // line 4
     "}\n";
 
 TEST_F(ShaderFiles, ErrorInIncludedFileNamesThatFileAndLine) {

@@ -31,8 +31,8 @@ TEST(Luts, GpuMatchesCpu) {
     std::printf("max |GPU - CPU|: DFG/diffuse table %.3g, sheen/clearcoat table %.3g\n",
                 static_cast<double>(worstDfg), static_cast<double>(worstCoat));
     // DFG scale, bias and the diffuse albedos: measured 2.4e-7 on llvmpipe (float rounding of
-    // the same code); 1e-6 fails any change of formula, sample set or layout (those move
-    // texels by > 1e-3).
+    // the same code); 1e-6 is 4x that and far below what a change of
+    // formula, sample set or layout does (the 256- vs 4096-sample difference alone is 4.2e-3).
     EXPECT_LT(worstDfg, 1e-6f);
     // Clearcoat albedo: measured 5.3e-4, only in the rows with clearcoatGloss >= 0.97, where GTR1's
     // alpha is ~1e-3 and each f / pdf term is a ratio of two ~1e5 numbers whose float rounding
@@ -52,7 +52,7 @@ TEST(Luts, ShippedSampleCountIsConverged) {
     for (size_t k = 0; k < a.dfg.size(); ++k)
         worst = std::max(worst, std::abs((a.dfg[k].x + a.dfg[k].y) - (b.dfg[k].x + b.dfg[k].y)));
     std::printf("max |E(256) - E(4096)| of scale + bias: %.3g\n", static_cast<double>(worst));
-    // Measured 4.2e-3 (the grazing, low-roughness texels); 5e-3 is a sixth of the accuracy
+    // Measured 4.2e-3; 5e-3 is a sixth of the accuracy
     // budget against the tracer (0.03).
     EXPECT_LT(worst, 5e-3f);
 }

@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 class RenderCli : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         dir_ = fs::temp_directory_path() /
@@ -110,8 +110,8 @@ TEST_F(RenderCli, BadInputExitsTwoWithoutOutput) {
     };
     for (const std::string& flags : cases) {
         std::string size = flags.find("--size") == std::string::npos ? " --size 16x16" : "";
-        EXPECT_EQ(2, run("render " + flags + size + " --out " + path("x.png")))
-            << flags << "\n" << lastError_;
+        EXPECT_EQ(2, run("render " + flags + size + " --out " + path("x.png"))) << flags << "\n"
+                                                                                << lastError_;
         EXPECT_FALSE(fs::exists(path("x.png"))) << flags;
         EXPECT_NE(lastError_.find("error"), std::string::npos) << flags << ": " << lastError_;
     }
@@ -126,9 +126,9 @@ TEST_F(RenderCli, BadInputExitsTwoWithoutOutput) {
 
 TEST_F(RenderCli, IblExportsTheDocumentedFiles) {
     ASSERT_EQ(0, run("ibl --env furnace --out " + path("ibl"))) << lastError_;
-    for (const char* name : {"dfg.exr", "diffuse.exr", "clearcoat.exr", "energy.exr",
-                             "specular_m0_px.exr", "specular_m5_nz.exr", "irradiance_py.exr",
-                             "sh.json"})
+    for (const char* name :
+         {"dfg.exr", "diffuse.exr", "clearcoat.exr", "energy.exr", "specular_m0_px.exr",
+          "specular_m5_nz.exr", "irradiance_py.exr", "sh.json"})
         EXPECT_TRUE(fs::exists(dir_ / "ibl" / name)) << name;
     // Orientation: x = NoV, y = roughness from the top. At roughness ~0 (top row) and NoV ~1
     // (right) a mirror reflects F0: scale ~1, bias ~0; at the top-left grazing corner the bias

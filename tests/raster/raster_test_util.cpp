@@ -56,6 +56,8 @@ double coverageSum(const Image& image) {
     return sum;
 }
 
-std::string pbrviewExecutable() { return PBRVIEW_EXECUTABLE; }
+std::string pbrviewExecutable() {
+    return PBRVIEW_EXECUTABLE;
+}
 
 }  // namespace pbr::test

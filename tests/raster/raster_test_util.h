@@ -12,7 +12,8 @@
 
 namespace pbr::test {
 
-// One context + renderer with `environment` baked and `model` uploaded.
+// One context + renderer with `environment` baked and `model` uploaded. For experiments (the
+// accuracy tool), $RASTER_CUBE, $RASTER_PREFILTER and $RASTER_LEVELS override IblSettings.
 struct RasterFixture {
     std::unique_ptr<gl::Context> context;
     std::unique_ptr<raster::Renderer> renderer;

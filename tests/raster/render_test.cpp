@@ -21,14 +21,18 @@ TEST(RasterRender, CoverageMatchesTheSphereSilhouette) {
     // radius tan(asin(1/d)) / tan(fov/2) half-heights.
     float d = scene.camera.distance;
     float tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) * 0.5f);
-    double radiusPx = static_cast<double>(std::tan(std::asin(1.0f / d)) / tanHalf) * 0.5 * scene.view.height;
+    double radiusPx =
+        static_cast<double>(std::tan(std::asin(1.0f / d)) / tanHalf) * 0.5 * scene.view.height;
     double analytic = M_PI * radiusPx * radiusPx;
     double measured = coverageSum(image);
-    // Measured: 0.9985 of the analytic area (the UV sphere's polygonal silhouette is inscribed in
-    // the circle; 4x MSAA edge quantisation adds < 0.1%); 0.5% allows both, and a wrong fov,
-    // distance or aspect (each >= 3% at one pixel of radius) fails.
-    EXPECT_NEAR(measured / analytic, 1.0, 0.005) << "measured " << measured << " analytic "
-                                                  << analytic;
+    std::printf("coverage %.2f px, analytic %.2f px, ratio %.5f\n", measured, analytic,
+                measured / analytic);
+    // Measured ratio 0.99987 (the 128-segment UV sphere's silhouette is an inscribed polygon,
+    // and 4x MSAA quantises the edge coverage); 0.3% allows that, while one pixel of error in
+    // the 58.6-pixel radius (a wrong fov, distance, aspect or pixel-centre convention) moves
+    // the area by 3.4%.
+    EXPECT_NEAR(measured / analytic, 1.0, 0.003)
+        << "measured " << measured << " analytic " << analytic;
     // Coverage is 1 at the centre, 0 in the corner.
     EXPECT_FLOAT_EQ(image.at(64, 64).a, 1.0f);
     EXPECT_FLOAT_EQ(image.at(0, 0).a, 0.0f);
@@ -40,11 +44,13 @@ TEST(RasterRender, RepeatedRendersAreBitIdentical) {
     Image a = f.renderer->render(scene);
     Image b = f.renderer->render(scene);
     ASSERT_EQ(a.pixels.size(), b.pixels.size());
-    EXPECT_EQ(0, std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(glm::vec4)));
+    EXPECT_EQ(0,
+              std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(glm::vec4)));
     // And a fresh context gives the same bits.
     RasterFixture g("studio", "sphere");
     Image c = g.renderer->render(scene);
-    EXPECT_EQ(0, std::memcmp(a.pixels.data(), c.pixels.data(), a.pixels.size() * sizeof(glm::vec4)));
+    EXPECT_EQ(0,
+              std::memcmp(a.pixels.data(), c.pixels.data(), a.pixels.size() * sizeof(glm::vec4)));
 }
 
 struct ParameterCase {
@@ -60,7 +66,8 @@ double meanRadiance(const Image& image) {
 
 // Each Disney parameter moved away from its default (shared makeDefaultMaterial: a grey
 // dielectric at roughness 0.5) must change the image by at least 1% of its mean radiance
-// (the smallest measured change, sheenTint, is 2.6%; see the printed numbers).
+// (the smallest measured changes: sheenTint 1.5%, sheen 1.8%; the others 5% to 356%; see the
+// printed numbers).
 TEST(RasterRender, EveryDisneyParameterChangesTheImage) {
     RasterFixture f("studio", "sphere");
     const ParameterCase cases[] = {
@@ -106,7 +113,8 @@ double maxDeviationFromOne(const Image& image, float albedo) {
     double worst = 0.0;
     for (const glm::vec4& p : image.pixels) {
         if (p.a < 1.0f) continue;  // interior pixels only: edges mix in the background
-        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(static_cast<double>(p[c] / albedo) - 1.0));
+        for (int c = 0; c < 3; ++c)
+            worst = std::max(worst, std::abs(static_cast<double>(p[c] / albedo) - 1.0));
     }
     return worst;
 }
