@@ -89,16 +89,13 @@ TEST(Png, SixteenBitIsDecodedToo) {
     TempDir dir;
     // Smallest valid 16-bit greyscale PNG is awkward to write with stb (8-bit only), so check
     // that a 16-bit file written by hand (1x1, grey 0x8000, no filter, zlib stored block) loads.
-    const unsigned char png[] = {0x89, 'P',  'N',  'G',  0x0d, 0x0a, 0x1a, 0x0a, 0,
-                                 0,    0,    13,   'I',  'H',  'D',  'R',  0,    0,
-                                 0,    1,    0,    0,    0,    1,    16,   0,    0,
-                                 0,    0,    0x00, 0x00, 0x00, 0x00,  // CRC (stb does not check
-                                                                      // chunk CRCs)
-                                 0,    0,    0,    14,   'I',  'D',  'A',  'T',  0x78,
-                                 0x01, 0x01, 0x03, 0x00, 0xfc, 0xff, 0x00, 0x80, 0x00,
-                                 0x01, 0x03, 0x00, 0x81,  // stored deflate block, then its Adler-32
-                                 0x00, 0x00, 0x00, 0x00, 0,    0,    0,    0,    'I',
-                                 'E',  'N',  'D',  0xae, 0x42, 0x60, 0x82};
+    const unsigned char png[] = {
+        0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13, 'I', 'H', 'D', 'R', 0, 0, 0, 1, 0,
+        0, 0, 1, 16, 0, 0, 0, 0, 0x00, 0x00, 0x00, 0x00,  // CRC (stb does not check
+                                                          // chunk CRCs)
+        0, 0, 0, 14, 'I', 'D', 'A', 'T', 0x78, 0x01, 0x01, 0x03, 0x00, 0xfc, 0xff, 0x00, 0x80, 0x00,
+        0x01, 0x03, 0x00, 0x81,  // stored deflate block, then its Adler-32
+        0x00, 0x00, 0x00, 0x00, 0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
     auto path = dir / "grey16.png";
     test::writeBytes(path, std::vector<unsigned char>(std::begin(png), std::end(png)));
     Image image = loadImage(path);

@@ -121,8 +121,7 @@ int regenerate(const Args& a) {
 
 int table(const Args& a) {
     if (a.refs.empty() || a.budgets.empty()) throw Error("table needs --refs and --budgets");
-    std::string text =
-        formatTable(measureTable(a.refs), loadBudgets(a.budgets), loadNoise(a.refs));
+    std::string text = formatTable(measureTable(a.refs), loadBudgets(a.budgets), loadNoise(a.refs));
     std::printf("%s", text.c_str());
     if (!a.markdown.empty()) std::ofstream(a.markdown) << text;
     return 0;
@@ -132,7 +131,8 @@ int table(const Args& a) {
 // the measured relMAE rounded up to 3 decimals plus 5 % (llvmpipe builds differ in the last bits)
 // with a note that it misses the target. Transmission (glass) always gets its measured budget.
 int budgets(const Args& a) {
-    if (a.refs.empty() || a.markdown.empty()) throw Error("budgets needs --refs and --markdown OUT");
+    if (a.refs.empty() || a.markdown.empty())
+        throw Error("budgets needs --refs and --markdown OUT");
     const auto& envs = referenceEnvironments();
     nlohmann::json out;
     out["comment"] = {
@@ -153,11 +153,12 @@ int budgets(const Args& a) {
                 std::snprintf(note, sizeof note, "meets the target (measured %.4f)", measured);
             } else {
                 entry["relMae"] = std::ceil(measured * 1.05 * 1000.0) / 1000.0;
-                std::snprintf(note, sizeof note,
-                              "%s: measured %.4f%s", transmission ? "transmission, measured budget" :
-                              "MISSES the target", measured,
-                              measured > target ? (std::string(" > target ") +
-                                                   std::to_string(target).substr(0, 4)).c_str() : "");
+                std::snprintf(
+                    note, sizeof note, "%s: measured %.4f%s",
+                    transmission ? "transmission, measured budget" : "MISSES the target", measured,
+                    measured > target
+                        ? (std::string(" > target ") + std::to_string(target).substr(0, 4)).c_str()
+                        : "");
             }
             entry["note"] = note;
             out["budgets"][row.preset][envs[e]] = entry;

@@ -25,7 +25,7 @@ foreach(i RANGE ${regression_last})
 endforeach()
 
 # The tolerance must catch a small real change: roughness 0.35 -> 0.37 on red plastic measured
-# LDR-FLIP mean 0.0206 (4x the 0.005 tolerance). Both renders are fresh, so this holds whatever
+# LDR-FLIP mean 0.0197 (4x the 0.005 tolerance). Both renders are fresh, so this holds whatever
 # state the goldens are in.
 add_test(NAME regression_sensitivity_roughness
          COMMAND pbr_regression sensitivity --scenes "${regression_scenes}"
