@@ -36,7 +36,7 @@ void runDefault(CLI::App&) {
                 scene.environment.c_str(), scene.view.width, scene.view.height);
     Image image = raster::renderRaster(scene, gl::Backend::OSMesa);
     std::filesystem::path out = defaultOutputPath();
-    saveImage(image, out, scene.view.exposureEv, scene.view.tonemap);
+    saveRender(image, out, scene.view);
     std::printf("pbrview: wrote %s\n(run `pbrview --help` for the subcommands, `pbrview gui` "
                 "for the previewer)\n",
                 out.string().c_str());

@@ -89,7 +89,7 @@ void run(const RenderOptions& o) {
     raster::RenderSettings settings;
     settings.supersample = o.supersample;
     Image image = raster::renderRaster(scene, backend, settings);
-    saveImage(image, out, scene.view.exposureEv, scene.view.tonemap);
+    saveRender(image, out, scene.view);
 }
 
 void setup(CLI::App& app) {
@@ -99,7 +99,8 @@ void setup(CLI::App& app) {
         "Render one frame with the rasterizer (split-sum IBL) headless, to PNG or EXR.\n"
         "Default scene: sphere, red_plastic, the studio environment, camera 0,0,4.2, fov 30,\n"
         "512x512, neutral tone mapping. Flags override --scene. EXR: linear Rec.709 radiance,\n"
-        "alpha = coverage. PNG: exposure, tone map and sRGB encode (shaders/shared/tonemap.glsl).");
+        "alpha = coverage. PNG: exposure, tone map and sRGB encode (shaders/shared/tonemap.glsl),\n"
+        "opaque unless --background transparent (then alpha = coverage).");
     cmd->add_option("--scene", options->scene,
                     "scene JSON file (the renderer-neutral form of src/core/scene.h)");
     cmd->add_option("--model", options->model,

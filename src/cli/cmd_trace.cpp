@@ -18,7 +18,7 @@ namespace {
 const char* kTraceFooter =
     R"(EXR: linear Rec.709 radiance, alpha = coverage (fraction of primary rays that hit the
 model). PNG: exposure, tone map and sRGB encode from shaders/shared (the rasterizer's output
-path). The image is the same for a given --seed whatever --threads is. With --time-limit the
+path), opaque unless --background transparent (then alpha = coverage). The image is the same for a given --seed whatever --threads is. With --time-limit the
 render stops after the first sample pass that ends past the limit, and the image holds the
 samples done so far. Exit status: 0, or 2 for bad input (nothing is written then).)";
 
@@ -43,7 +43,7 @@ void run(const TraceCommandOptions& o) {
     trace::TraceOptions options = o.trace;
     options.progress = o.progress || (!o.noProgress && trace::ProgressBar::stderrIsTerminal());
     Image image = trace::renderTrace(scene, options);
-    saveImage(image, out, scene.view.exposureEv, scene.view.tonemap);
+    saveRender(image, out, scene.view);
 }
 
 void setup(CLI::App& app) {

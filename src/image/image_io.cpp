@@ -104,4 +104,12 @@ void saveImage(const Image& image, const fs::path& path, float exposureEv, int t
                 ": unknown image extension (use .png or .exr)");
 }
 
+void saveRender(const Image& image, const fs::path& path, const View& view) {
+    if (lowerExtension(path) != ".png" || view.background.kind == BackgroundKind::Transparent)
+        return saveImage(image, path, view.exposureEv, view.tonemap);
+    Image opaque = image;
+    for (glm::vec4& pixel : opaque.pixels) pixel.a = 1.0f;
+    savePng(opaque, path, view.exposureEv, view.tonemap);
+}
+
 }  // namespace pbr

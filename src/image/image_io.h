@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "core/scene.h"
 #include "image/image.h"
 
 namespace pbr {
@@ -27,5 +28,10 @@ void savePng(const Image& image, const std::filesystem::path& path, float exposu
 // Chooses saveExr or savePng by extension (.exr / .png); anything else is a pbr::Error.
 void saveImage(const Image& image, const std::filesystem::path& path, float exposureEv,
                int tonemap);
+
+// A rendered frame as a user sees it: EXR keeps alpha = coverage; PNG applies the view's
+// exposure and tone map, and is opaque unless the background is transparent (a PNG whose
+// environment background had alpha 0 would show no background in any viewer).
+void saveRender(const Image& image, const std::filesystem::path& path, const View& view);
 
 }  // namespace pbr
