@@ -31,15 +31,17 @@ void runDefault(CLI::App&) {
         return;
     }
     Scene scene = defaultScene();
-    std::printf("pbrview: no display; rendering the default scene headless (sphere, red_plastic, "
-                "%s environment, %dx%d, OSMesa)\n",
-                scene.environment.c_str(), scene.view.width, scene.view.height);
+    std::printf(
+        "pbrview: no display; rendering the default scene headless (sphere, red_plastic, "
+        "%s environment, %dx%d, OSMesa)\n",
+        scene.environment.c_str(), scene.view.width, scene.view.height);
     Image image = raster::renderRaster(scene, gl::Backend::OSMesa);
     std::filesystem::path out = defaultOutputPath();
     saveRender(image, out, scene.view);
-    std::printf("pbrview: wrote %s\n(run `pbrview --help` for the subcommands, `pbrview gui` "
-                "for the previewer)\n",
-                out.string().c_str());
+    std::printf(
+        "pbrview: wrote %s\n(run `pbrview --help` for the subcommands, `pbrview gui` "
+        "for the previewer)\n",
+        out.string().c_str());
 }
 
 }  // namespace pbr::cli
