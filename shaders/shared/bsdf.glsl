@@ -120,38 +120,18 @@ FN BsdfParams makeBsdfParams(Material material, bool energyCompensation) {
     return p;
 }
 
-// The reflection part of the BSDF for wo, wi both above the surface.
-FN vec3 evalBsdfReflection(BsdfParams p, vec3 wo, vec3 wi) {
-    float NoV = wo.z;
-    float NoL = wi.z;
-    if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * Fd_Lambert();
-    vec3 m = normalize(wo + wi);
-    float LoH = halfAngleCosine(wo, wi);
-    float diffuseShape = mix(Fd_Burley(NoV, NoL, LoH, p.perceptualRoughness),
-                             Fd_SubsurfaceHK(NoV, NoL, LoH, p.perceptualRoughness), p.subsurface);
-    vec3 base = p.diffuseColor * diffuseShape + evalSheen(p.sheenColor, LoH);
-    vec3 specular = evalSpecularGGX(wo, wi, m, p.specularF0, p.alphaX, p.alphaY);
-    if (p.energyCompensation)
-        specular += p.msFresnel * evalMultipleScatter(NoV, NoL, p.msRoughness, p.msEavg);
-    base += p.specularWeight * specular;
-    if (p.transmissionWeight > 0.0f)
-        base += vec3(p.transmissionWeight * evalDielectric(wo, wi, p.eta, p.alphaX, p.alphaY));
-    if (p.clearcoat <= 0.0f) return base;
-    float coatFresnel = p.clearcoat * F_Schlick(CLEARCOAT_F0, LoH);
-    return vec3(p.clearcoat * evalClearcoat(wo, wi, m, p.clearcoatAlpha)) +
-           (1.0f - coatFresnel) * base;
-}
+// What the BSDF needs of wo alone, computed once per shading point: a path tracer evaluates
+// several wi for one wo (the light sample, the BSDF sample and both MIS densities), and these
+// terms do not depend on wi. evalBsdf, pdfBsdf and sampleBsdf are the *Vertex functions below
+// applied to makeBsdfVertex(p, wo), so both forms return the same bits.
+struct BsdfVertex {
+    vec3 wo;
+    LobeProbabilities lobes;
+    float msLossV;  // ggxEnergyLoss(NoV) of the Kulla-Conty lobe; 0 where that lobe is off
+};
 
-FN vec3 evalBsdf(BsdfParams p, vec3 wo, vec3 wi) {
-    if (wo.z > BSDF_COS_EPSILON && wi.z > BSDF_COS_EPSILON) return evalBsdfReflection(p, wo, wi);
-    if (p.transmissionWeight <= 0.0f || abs(wo.z) <= BSDF_COS_EPSILON ||
-        abs(wi.z) <= BSDF_COS_EPSILON || (wo.z > 0.0f && wi.z > 0.0f))
-        return vec3(0.0f);
-    float dielectric = p.transmissionWeight * evalDielectric(wo, wi, p.eta, p.alphaX, p.alphaY);
-    return wo.z * wi.z < 0.0f ? p.transmissionColor * dielectric : vec3(dielectric);
-}
-
-FN LobeProbabilities lobeProbabilities(BsdfParams p, vec3 wo) {
+// lobeProbabilities with the Kulla-Conty loss at wo already known (0 where compensation is off).
+FN LobeProbabilities lobeProbabilitiesWithLoss(BsdfParams p, vec3 wo, float msLossV) {
     LobeProbabilities w;
     w.diffuse = 0.0f;
     w.specular = 0.0f;
@@ -169,9 +149,7 @@ FN LobeProbabilities lobeProbabilities(BsdfParams p, vec3 wo) {
     float NoV = wo.z;
     // Estimated albedo of each strategy's lobes; the sheen albedo is below 0.25 (lobe_sheen).
     float diffuse = luminance(p.diffuseColor) + 0.25f * luminance(p.sheenColor);
-    if (p.energyCompensation)
-        diffuse += p.specularWeight * luminance(p.msFresnel) *
-                   max(1.0f - ggxEss(NoV, p.msRoughness), 0.0f);
+    if (p.energyCompensation) diffuse += p.specularWeight * luminance(p.msFresnel) * msLossV;
     float specular = p.specularWeight * luminance(F_Schlick(p.specularF0, NoV));
     float clearcoat = p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV);
     float transmission = p.transmissionWeight;
@@ -188,9 +166,60 @@ FN LobeProbabilities lobeProbabilities(BsdfParams p, vec3 wo) {
     return w;
 }
 
-// The combined density of sampleBsdf, usable as the BSDF-side density of MIS.
-FN float pdfBsdf(BsdfParams p, vec3 wo, vec3 wi) {
-    LobeProbabilities w = lobeProbabilities(p, wo);
+FN BsdfVertex makeBsdfVertex(BsdfParams p, vec3 wo) {
+    BsdfVertex v;
+    v.wo = wo;
+    v.msLossV = 0.0f;
+    // The Lambert model has no Kulla-Conty lobe (its msFresnel is 0).
+    if (p.energyCompensation && p.model != MATERIAL_MODEL_LAMBERT)
+        v.msLossV = ggxEnergyLoss(wo.z, p.msRoughness);
+    v.lobes = lobeProbabilitiesWithLoss(p, wo, v.msLossV);
+    return v;
+}
+
+FN vec3 evalBsdfReflectionVertex(BsdfParams p, BsdfVertex v, vec3 wi) {
+    vec3 wo = v.wo;
+    float NoV = wo.z;
+    float NoL = wi.z;
+    if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * Fd_Lambert();
+    vec3 m = normalize(wo + wi);
+    float LoH = halfAngleCosine(wo, wi);
+    // Terms whose weight is 0 are skipped: mix(a, b, 0) = a and x + 0 = x exactly for the finite
+    // values these lobes return, so the result is the same to the bit.
+    float diffuseShape = Fd_Burley(NoV, NoL, LoH, p.perceptualRoughness);
+    if (p.subsurface > 0.0f)
+        diffuseShape =
+            mix(diffuseShape, Fd_SubsurfaceHK(NoV, NoL, LoH, p.perceptualRoughness), p.subsurface);
+    vec3 base = p.diffuseColor * diffuseShape;
+    if (maxComponent(p.sheenColor) > 0.0f) base += evalSheen(p.sheenColor, LoH);
+    vec3 specular = evalSpecularGGX(wo, wi, m, p.specularF0, p.alphaX, p.alphaY);
+    if (p.energyCompensation)
+        specular +=
+            p.msFresnel * evalMultipleScatterWithLoss(v.msLossV, NoL, p.msRoughness, p.msEavg);
+    base += p.specularWeight * specular;
+    if (p.transmissionWeight > 0.0f)
+        base += vec3(p.transmissionWeight * evalDielectric(wo, wi, p.eta, p.alphaX, p.alphaY));
+    if (p.clearcoat <= 0.0f) return base;
+    float coatFresnel = p.clearcoat * F_Schlick(CLEARCOAT_F0, LoH);
+    return vec3(p.clearcoat * evalClearcoat(wo, wi, m, p.clearcoatAlpha)) +
+           (1.0f - coatFresnel) * base;
+}
+
+FN vec3 evalBsdfVertex(BsdfParams p, BsdfVertex v, vec3 wi) {
+    vec3 wo = v.wo;
+    if (wo.z > BSDF_COS_EPSILON && wi.z > BSDF_COS_EPSILON)
+        return evalBsdfReflectionVertex(p, v, wi);
+    if (p.transmissionWeight <= 0.0f || abs(wo.z) <= BSDF_COS_EPSILON ||
+        abs(wi.z) <= BSDF_COS_EPSILON || (wo.z > 0.0f && wi.z > 0.0f))
+        return vec3(0.0f);
+    float dielectric = p.transmissionWeight * evalDielectric(wo, wi, p.eta, p.alphaX, p.alphaY);
+    return wo.z * wi.z < 0.0f ? p.transmissionColor * dielectric : vec3(dielectric);
+}
+
+// The combined density of sampleBsdfVertex, usable as the BSDF-side density of MIS.
+FN float pdfBsdfVertex(BsdfParams p, BsdfVertex v, vec3 wi) {
+    vec3 wo = v.wo;
+    LobeProbabilities w = v.lobes;
     float pdf = 0.0f;
     if (wo.z > 0.0f && wi.z > 0.0f) {
         pdf += w.diffuse * pdfCosineHemisphere(wi);
@@ -202,14 +231,15 @@ FN float pdfBsdf(BsdfParams p, vec3 wo, vec3 wi) {
     return pdf;
 }
 
-// Draws wi for wo: u.x picks the strategy (and is rescaled for the dielectric's own choice),
-// (u.y, u.z) the direction. Returns the whole BSDF value and the combined density.
-FN BsdfSample sampleBsdf(BsdfParams p, vec3 wo, vec3 u) {
+// Draws wi for the vertex's wo: u.x picks the strategy (and is rescaled for the dielectric's own
+// choice), (u.y, u.z) the direction. Returns the whole BSDF value and the combined density.
+FN BsdfSample sampleBsdfVertex(BsdfParams p, BsdfVertex v, vec3 u) {
     BsdfSample s;
     s.wi = vec3(0.0f, 0.0f, 1.0f);
     s.f = vec3(0.0f);
     s.pdf = 0.0f;
-    LobeProbabilities w = lobeProbabilities(p, wo);
+    vec3 wo = v.wo;
+    LobeProbabilities w = v.lobes;
     vec2 uDirection = vec2(u.y, u.z);
     float x = u.x;
     vec3 wi = vec3(0.0f);
@@ -229,13 +259,37 @@ FN BsdfSample sampleBsdf(BsdfParams p, vec3 wo, vec3 u) {
     // would not follow pdfBsdf (the mixture's density counts each strategy only where it can land).
     if (x < w.diffuse + w.specular + w.clearcoat && wi.z <= 0.0f) return s;
     s.wi = wi;
-    s.pdf = pdfBsdf(p, wo, wi);
+    s.pdf = pdfBsdfVertex(p, v, wi);
     if (!(s.pdf > 0.0f)) {
         s.pdf = 0.0f;
         return s;
     }
-    s.f = evalBsdf(p, wo, wi);
+    s.f = evalBsdfVertex(p, v, wi);
     return s;
+}
+
+// The reflection part of the BSDF for wo, wi both above the surface.
+FN vec3 evalBsdfReflection(BsdfParams p, vec3 wo, vec3 wi) {
+    return evalBsdfReflectionVertex(p, makeBsdfVertex(p, wo), wi);
+}
+
+FN vec3 evalBsdf(BsdfParams p, vec3 wo, vec3 wi) {
+    return evalBsdfVertex(p, makeBsdfVertex(p, wo), wi);
+}
+
+FN LobeProbabilities lobeProbabilities(BsdfParams p, vec3 wo) {
+    return makeBsdfVertex(p, wo).lobes;
+}
+
+// The combined density of sampleBsdf, usable as the BSDF-side density of MIS.
+FN float pdfBsdf(BsdfParams p, vec3 wo, vec3 wi) {
+    return pdfBsdfVertex(p, makeBsdfVertex(p, wo), wi);
+}
+
+// Draws wi for wo: u.x picks the strategy (and is rescaled for the dielectric's own choice),
+// (u.y, u.z) the direction. Returns the whole BSDF value and the combined density.
+FN BsdfSample sampleBsdf(BsdfParams p, vec3 wo, vec3 u) {
+    return sampleBsdfVertex(p, makeBsdfVertex(p, wo), u);
 }
 
 #endif  // PBR_SHARED_BSDF_GLSL

@@ -70,12 +70,24 @@ FN vec3 multipleScatterFresnel(vec3 f0, float eavg) {
     return favg * favg * eavg / (vec3(1.0f) - favg * (1.0f - eavg));
 }
 
-// The reciprocal multiple-scattering lobe without its colour F_ms.
-FN float evalMultipleScatter(float NoV, float NoL, float perceptualRoughness, float eavg) {
-    float lossV = max(1.0f - ggxEss(NoV, perceptualRoughness), 0.0f);
-    float lossL = max(1.0f - ggxEss(NoL, perceptualRoughness), 0.0f);
+// 1 - E(mu): the energy single scattering loses at mu, floored at 0 (the table is an estimate).
+FN float ggxEnergyLoss(float mu, float perceptualRoughness) {
+    return max(1.0f - ggxEss(mu, perceptualRoughness), 0.0f);
+}
+
+// evalMultipleScatter with the wo side's loss already known (it depends on wo alone, so a path
+// tracer computes it once per vertex rather than once per wi).
+FN float evalMultipleScatterWithLoss(float lossV, float NoL, float perceptualRoughness,
+                                     float eavg) {
+    float lossL = ggxEnergyLoss(NoL, perceptualRoughness);
     // 1 - E_avg -> 0 only where both losses do too (a mirror); the floor keeps 0 / 0 away.
     return lossV * lossL / (PI * max(1.0f - eavg, 1e-6f));
+}
+
+// The reciprocal multiple-scattering lobe without its colour F_ms.
+FN float evalMultipleScatter(float NoV, float NoL, float perceptualRoughness, float eavg) {
+    return evalMultipleScatterWithLoss(ggxEnergyLoss(NoV, perceptualRoughness), NoL,
+                                       perceptualRoughness, eavg);
 }
 
 #endif  // PBR_SHARED_ENERGY_GLSL

@@ -24,26 +24,24 @@ MsTable buildMsTable(int samplesPerTexel) {
     return table;
 }
 
-namespace {
+// The array behind shading::msTableTexel (inline in core/shading.h, so that lookups inline).
+namespace shading {
 #ifdef PBR_MS_TABLE_GENERATOR
 // The generator itself has no table yet; it never evaluates the compensated BSDF.
-const glm::vec2 kMsTableData[1] = {{0.0f, 0.0f}};
+// (External linkage: core/shading.h declares it extern before this definition.)
+const vec2 msTableData[1] = {{0.0f, 0.0f}};
 #else
-const glm::vec2 kMsTableData[] = {
+const vec2 msTableData[] = {
 #include "ms_table_data.inc"
 };
-static_assert(sizeof(kMsTableData) / sizeof(kMsTableData[0]) ==
-              shading::MS_TABLE_SIZE * shading::MS_TABLE_SIZE);
+static_assert(sizeof(msTableData) / sizeof(msTableData[0]) == MS_TABLE_SIZE * MS_TABLE_SIZE);
 #endif
-}  // namespace
+}  // namespace shading
 
 const MsTable& msTable() {
-    static const MsTable table{std::vector<glm::vec2>(std::begin(kMsTableData), std::end(kMsTableData))};
+    static const MsTable table{
+        std::vector<glm::vec2>(std::begin(shading::msTableData), std::end(shading::msTableData))};
     return table;
 }
-
-namespace shading {
-vec2 msTableTexel(int ix, int iy) { return kMsTableData[iy * MS_TABLE_SIZE + ix]; }
-}  // namespace shading
 
 }  // namespace pbr

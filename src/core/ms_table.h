@@ -20,7 +20,8 @@ struct MsTable {
 // Builds the table from the shared integrand (deterministic: Hammersley points).
 MsTable buildMsTable(int samplesPerTexel);
 
-// The process-wide table the shared BSDF reads: the build-time numbers (ms_table_data.inc).
+// The process-wide table, a copy of the build-time numbers (ms_table_data.inc) that the shared
+// BSDF reads through shading::msTableTexel over shading::msTableData (core/shading.h).
 const MsTable& msTable();
 
 }  // namespace pbr

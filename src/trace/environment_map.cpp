@@ -139,6 +139,13 @@ glm::vec3 EnvironmentMap::lookup(glm::vec3 direction) const {
 }
 
 EnvironmentSample EnvironmentMap::sample(uint32_t bits, float uAlias, float uX, float uY) const {
+    EnvironmentSample s = sampleDirection(bits, uAlias, uX, uY);
+    if (s.pdf > 0.0f) s.radiance = lookupUv(s.uv);
+    return s;
+}
+
+EnvironmentSample EnvironmentMap::sampleDirection(uint32_t bits, float uAlias, float uX,
+                                                  float uY) const {
     EnvironmentSample s;
     const uint32_t n = uint32_t(aliasTable_.size());
     const AliasEntry& entry = aliasTable_[(uint64_t(bits) * n) >> 32];
@@ -149,13 +156,11 @@ EnvironmentSample EnvironmentMap::sample(uint32_t bits, float uAlias, float uX, 
     glm::vec2 uv((float(x) + uX) / float(width_), (float(y) + uY) / float(height_));
     float jacobian = shading::equirectSolidAngleDensity(uv.y);
     s.direction = shading::equirectDirectionFromUv(uv);
-    if (!(pdfUv > 0.0f) || !(jacobian > 0.0f)) {
-        s.radiance = glm::vec3(0.0f);
-        s.pdf = 0.0f;
-        return s;
-    }
+    s.uv = uv;
+    s.radiance = glm::vec3(0.0f);
+    s.pdf = 0.0f;
+    if (!(pdfUv > 0.0f) || !(jacobian > 0.0f)) return s;
     s.pdf = pdfUv / jacobian;
-    s.radiance = lookupUv(uv);
     return s;
 }
 

@@ -29,8 +29,9 @@ namespace pbr::trace {
 
 struct EnvironmentSample {
     glm::vec3 direction;  // unit, map frame
-    glm::vec3 radiance;
-    float pdf;  // per unit solid angle; 0 = no sample (a black map)
+    glm::vec3 radiance;   // sampleDirection() leaves it 0: lookupUv(uv) gives it when needed
+    float pdf;            // per unit solid angle; 0 = no sample (a black map)
+    glm::vec2 uv;         // equirect coordinates of direction
 };
 
 struct EnvironmentLookup {
@@ -54,6 +55,9 @@ class EnvironmentMap {
     // Draws a direction with the density above from a 32-bit random integer (texel choice) and
     // three uniforms in [0, 1) (alias test, position in the texel).
     EnvironmentSample sample(uint32_t bits, float uAlias, float uX, float uY) const;
+    // sample() without the radiance lookup, for callers that may discard the direction first
+    // (below the surface, occluded): sample() = sampleDirection() + lookupUv(uv) where pdf > 0.
+    EnvironmentSample sampleDirection(uint32_t bits, float uAlias, float uX, float uY) const;
     float pdf(glm::vec3 direction) const;
     // lookup() and pdf() of one direction at once (one equirect mapping).
     EnvironmentLookup lookupWithPdf(glm::vec3 direction) const;

@@ -116,24 +116,29 @@ struct PathIntegrator {
                 wo.z = -wo.z;
             }
             if (depth == maxDepth) break;
+            // The wo-only terms (lobe probabilities, the Kulla-Conty loss) once per vertex.
+            const shading::BsdfVertex vertex = shading::makeBsdfVertex(bsdf, wo);
 
             // Next-event estimation: one environment sample, shadow-tested.
             if (strategy != Strategy::BsdfOnly) {
                 glm::uvec2 choice = sampler.next2DBits();
                 glm::vec2 position = sampler.next2D();
-                EnvironmentSample ls = environment.map->sample(choice.x, sobol::toFloat(choice.y),
-                                                               position.x, position.y);
+                EnvironmentSample ls = environment.map->sampleDirection(
+                    choice.x, sobol::toFloat(choice.y), position.x, position.y);
                 if (ls.pdf > 0.0f) {
                     glm::vec3 wiWorld = environment.mapToWorld * ls.direction;
                     glm::vec3 wi = frame.toLocal(wiWorld);
-                    glm::vec3 f = shading::evalBsdf(bsdf, wo, wi);
+                    glm::vec3 f = shading::evalBsdfVertex(bsdf, vertex, wi);
                     if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) {
                         if (!geometry->occluded(spawn(surface, wiWorld), kInfinity)) {
-                            float weight =
-                                strategy == Strategy::Mis
-                                    ? powerHeuristic(ls.pdf, shading::pdfBsdf(bsdf, wo, wi))
-                                    : 1.0f;
-                            L += beta * f * (std::abs(wi.z) * weight / ls.pdf) * ls.radiance;
+                            float weight = 1.0f;
+                            if (strategy == Strategy::Mis)
+                                weight = powerHeuristic(ls.pdf,
+                                                        shading::pdfBsdfVertex(bsdf, vertex, wi));
+                            // The radiance only now: most samples ended above (below the
+                            // horizon or shadowed), and lookupUv is the same either way.
+                            L += beta * f * (std::abs(wi.z) * weight / ls.pdf) *
+                                 environment.map->lookupUv(ls.uv);
                         }
                     }
                 }
@@ -143,7 +148,7 @@ struct PathIntegrator {
             float uLobe = sampler.next1D();
             glm::vec2 uDirection = sampler.next2D();
             glm::vec3 u(uLobe, uDirection.x, uDirection.y);
-            shading::BsdfSample bs = shading::sampleBsdf(bsdf, wo, u);
+            shading::BsdfSample bs = shading::sampleBsdfVertex(bsdf, vertex, u);
             if (!(bs.pdf > 0.0f)) break;
             glm::vec3 throughput = bs.f * (std::abs(bs.wi.z) / bs.pdf);
             if (!(throughput.x > 0.0f || throughput.y > 0.0f || throughput.z > 0.0f)) break;

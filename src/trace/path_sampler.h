@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include <glm/glm.hpp>
 
@@ -94,14 +95,15 @@ class PathSampler {
     PathSampler(uint64_t pixelSeed, uint32_t sampleIndex)
         : pixelSeed_(uint32_t(pixelSeed ^ (pixelSeed >> 32))),
           reversedIndex_(sobol::reverseBits(sampleIndex)),
-          rng_(hashSeed(pixelSeed, sampleIndex)) {}
+          rngSeed_(pixelSeed),
+          sampleIndex_(sampleIndex) {}
 
     // Two 32-bit fixed-point coordinates in [0, 2^32).
     glm::uvec2 next2DBits() {
         if (request_ >= kQmcRequests) {
             ++request_;
-            uint32_t a = rng_.nextUint();
-            return glm::uvec2(a, rng_.nextUint());
+            uint32_t a = rng().nextUint();
+            return glm::uvec2(a, rng().nextUint());
         }
         uint32_t seed = nextSeed();
         // The shuffled index owenScramble(sampleIndex, seed); Sobol dimension 0 is
@@ -121,7 +123,7 @@ class PathSampler {
     float next1D() {
         if (request_ >= kQmcRequests) {
             ++request_;
-            return rng_.nextFloat();
+            return rng().nextFloat();
         }
         uint32_t seed = nextSeed();
         uint32_t index = sobol::reverseBits(sobol::laineKarras(reversedIndex_, seed));
@@ -129,15 +131,24 @@ class PathSampler {
             sobol::reverseBits(sobol::laineKarras(index, sobol::hashCombine(seed, 1u))));
     }
     // Independent numbers (Russian roulette and the deep bounces).
-    float nextIndependent() { return rng_.nextFloat(); }
+    float nextIndependent() { return rng().nextFloat(); }
 
   private:
     uint32_t nextSeed() { return sobol::hash32(pixelSeed_ + 0x9e3779b9u * ++request_); }
+    // Seeded on first use: most camera paths (every one that ends within the QMC requests
+    // without reaching Russian roulette) never draw from it, and seeding costs two 64-bit
+    // hashes. The stream is the same whenever it starts.
+    Pcg32& rng() {
+        if (!rng_) rng_.emplace(hashSeed(rngSeed_, sampleIndex_));
+        return *rng_;
+    }
 
     uint32_t pixelSeed_;
     uint32_t reversedIndex_;
     uint32_t request_ = 0;
-    Pcg32 rng_;
+    uint64_t rngSeed_;
+    uint32_t sampleIndex_;
+    std::optional<Pcg32> rng_;
 };
 
 }  // namespace pbr::trace

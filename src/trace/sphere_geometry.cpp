@@ -9,10 +9,15 @@ namespace pbr::trace {
 // which keeps its precision when the ray starts far away (c large) or nearly grazes.
 bool SphereGeometry::intersect(const Ray& ray, float tMax, RayHit& hit) const {
     float b = glm::dot(ray.origin, ray.direction);
+    float c = glm::dot(ray.origin, ray.origin) - 1.0f;
+    // Starting outside (c > 0) and moving away (b >= 0): the roots have product c > 0 and sum
+    // -2 b <= 0, so both are <= 0, and below t0 = c / q < 0 and t1 = q <= 0 fail the t > 0 test
+    // anyway; returning here gives the same answer without the sqrt and the division. Every ray
+    // leaving the convex sphere's outside (shadow rays, reflected paths) takes this exit.
+    if (c > 0.0f && b >= 0.0f) return false;
     glm::vec3 closest = ray.origin - b * ray.direction;
     float discriminant = 1.0f - glm::dot(closest, closest);
     if (discriminant < 0.0f) return false;
-    float c = glm::dot(ray.origin, ray.origin) - 1.0f;
     // q = -(b + sign(b) sqrt(disc)): the root pair is c / q and q, without cancellation.
     float q = -(b + std::copysign(std::sqrt(discriminant), b));
     float t0 = c / q;
