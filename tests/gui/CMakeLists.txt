@@ -19,8 +19,12 @@ if(XVFB_RUN)
     # name, then the arguments after `pbrview gui`. One Xvfb at a time (xvfb-run -a races when
     # several pick a display number together).
     function(pbr_gui_shot name)
+        # Another process on the machine (a second ctest, a developer's Xvfb) can take the display
+        # number xvfb-run -a picked between its check and its start; the run is then retried,
+        # only for that failure (GLFW cannot open the display), at most three times.
         add_test(NAME gui_shot_${name}
-                 COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:pbrview> gui
+                 COMMAND sh -c "for try in 1 2 3; do out=$(\"$0\" -a -s '-screen 0 1280x1024x24' \"$@\" 2>&1); s=$?; echo \"$out\"; [ $s -eq 0 ] && exit 0; echo \"$out\" | grep -q 'GLFW: cannot initialise' || exit $s; sleep 1; done; exit 1"
+                         "${XVFB_RUN}" $<TARGET_FILE:pbrview> gui
                          --size 1000x600 --frames 3 --screenshot "${gui_shot_dir}/${name}.png"
                          ${ARGN})
         set_tests_properties(gui_shot_${name} PROPERTIES FIXTURES_SETUP gui_shots
