@@ -4,7 +4,7 @@
 // then approximated as (prefiltered or irradiance lookup) x (directional albedo from the LUTs):
 // [1] Karis 2013, "Real Shading in Unreal Engine 4": split sum, DFG scale/bias.
 // [2] Kulla & Conty 2017: multiple scattering, albedo F_ms (1 - E(NoV)), near-diffuse angular shape.
-// [3] McAuley 2019 / Filament: the bent reflection vector for anisotropic GGX.
+// [3] Walter et al. 2007, "Microfacet Models for Refraction", eq. 14: the reflection Jacobian.
 // [4] Filament "solid sphere" refraction model for the transmitted lookup.
 // [5] Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", sec. 4.9.3 and listing 26: the
 //     dominant direction of the Disney diffuse lobe. (Their specular dominant direction,
@@ -55,26 +55,66 @@ vec3 diffuseDominantDirection(vec3 N, vec3 V, float NoV, float alpha) {
     return normalize(mix(N, V, t));
 }
 
+// The GGX lobe reflected about the normal distribution, seen in L ([3],
+// dOmega_h / dOmega_o = 1 / (4 |VoH|)): slopes along the plane of incidence map to L angles
+// 2 dx, slopes across it to 2 NoV dy, so the lobe in L is an ellipse, NoV times narrower across
+// the plane of incidence; the V = N prefilter is round, and its peak NoV times too low at a small
+// bright light. With slope covariance diag(alphaX^2, alphaY^2) in (T, B) (anisotropic GGX),
+// the L-lobe's covariance C = J S J^T, J = diag(1, NoV) in (in-plane, across). It is read as the
+// prefiltered level of C's minor axis, at taps along the major axis whose spread adds the rest
+// of the major variance (kLobeTapSpread: against the tracer on studio, 0.2/0.45/0.6/1.0 gave
+// brushed_steel + copper + polished_gold relMAE sums 1.23/0.87/0.81/1.68 at 128 spp).
+const float kLobeTapSpread = 0.6f;
+const int kMaxLobeTaps = 8;
+vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alphaX, float alphaY) {
+    vec3 R = reflect(-V, N);
+    vec3 along = V - N * NoV;
+    float len2 = dot(along, along);
+    along = len2 > 1e-8f ? along * inversesqrt(len2) : T;
+    vec3 across = cross(N, along);
+    vec2 a = vec2(dot(along, T), dot(along, B));
+    vec2 c = vec2(dot(across, T), dot(across, B));
+    vec2 s2 = vec2(alphaX * alphaX, alphaY * alphaY);
+    float cdd = dot(a * a, s2);
+    // The small-slope picture fails for wide lobes (horizon, off-specular peak): against the
+    // tracer, rough_aluminium (alpha 0.36) lost accuracy with the full NoV, so the narrowing
+    // fades out between perceptual roughness 0.3 and 0.5 (its studio relMAE 0.27 -> 0.22).
+    float q = mix(NoV, 1.0f, smoothstep(0.3f, 0.5f, sqrt(sqrt(alphaX * alphaY))));
+    float cpp = dot(c * c, s2) * q * q;
+    float cdp = dot(a * c, s2) * q;
+    float halfTrace = 0.5f * (cdd + cpp);
+    float root = sqrt(max(halfTrace * halfTrace - (cdd * cpp - cdp * cdp), 0.0f));
+    float major = halfTrace + root, minor = max(halfTrace - root, 0.0f);
+    // Major eigenvector in (in-plane, across) coordinates.
+    vec2 e = abs(cdp) > 1e-12f ? normalize(vec2(cdp, major - cdd))
+                               : (cdd >= cpp ? vec2(1.0f, 0.0f) : vec2(0.0f, 1.0f));
+    vec3 inPlane = normalize(cross(across, R));
+    vec3 axis = e.x * inPlane + e.y * across;
+    float minorAlpha = sqrt(minor);
+    float spread = kLobeTapSpread * 2.0f * sqrt(max(major - minor, 0.0f));  // L angle, radians
+    // Taps evenly over [-w, w] with the variance of two taps at +-spread (w^2 (n + 1) / (3 (n -
+    // 1)) = spread^2), n enough that neighbours lie within one minor-lobe width (2 minorAlpha),
+    // so an elongated lobe over a small light is a streak, not a row of dots.
+    int n = int(clamp(ceil(1.5f * spread / max(minorAlpha, 1e-4f)), 2.0f, float(kMaxLobeTaps)));
+    float fn = float(n);
+    float w = spread * sqrt(3.0f * (fn - 1.0f) / (fn + 1.0f));
+    float minorRoughness = sqrt(minorAlpha);
+    vec3 sum = vec3(0.0f);
+    for (int i = 0; i < n; ++i) {
+        float x = -w + 2.0f * w * float(i) / (fn - 1.0f);
+        sum += prefilteredRadiance(normalize(R + tan(x) * axis), minorRoughness);
+    }
+    return sum / fn;
+}
+
 vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss) {
     float NoV = clamp(dot(N, V), 1e-4f, 1.0f);
     if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * diffuseIrradiance(N);
     vec3 irradiance = diffuseIrradiance(
         diffuseDominantDirection(N, V, NoV, sqr(p.perceptualRoughness)));
 
-    // Anisotropic GGX: the isotropic geometric-mean roughness (as energy.glsl uses) and a
-    // reflection vector bent toward the stretched direction [3].
     float roughness = p.msRoughness;
     vec3 R = reflect(-V, N);
-    float anisotropy = (p.alphaX - p.alphaY) / (p.alphaX + p.alphaY);
-    if (anisotropy > 0.0f) {
-        // alphaX > alphaY: rougher along T, so the reflection smears along T; as Filament does
-        // for its positive anisotropy (at > ab), bend the normal using the bitangent.
-        vec3 anisotropicTangent = cross(B, V);
-        vec3 anisotropicNormal = cross(anisotropicTangent, B);
-        float bend = anisotropy * saturate(5.0f * roughness);
-        R = reflect(-V, normalize(mix(N, anisotropicNormal, bend)));
-    }
-
     vec4 dfg = texture(uDfgLut, lutCoord(NoV, roughness));
     vec4 coatLut = texture(uCoatLut, lutCoord(NoV, 0.5f));
 
@@ -84,7 +124,7 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     vec3 base = (p.diffuseColor * diffuseAlbedo + p.sheenColor * coatLut.x) * irradiance;
 
     // GGX specular [1] and its multiple-scattering lobe [2].
-    vec3 specular = prefilteredRadiance(R, roughness) *
+    vec3 specular = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY) *
                     (p.specularF0 * dfg.x + dfg.y);
     // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
     // uniform), so it takes the cosine-weighted irradiance around N.
