@@ -49,7 +49,7 @@ int parseInt(const std::string& text, const std::string& what) {
 }
 
 Args parseArgs(int argc, char** argv) {
-    if (argc < 2) throw Error("usage: pbr_reference regenerate|table|noise ...");
+    if (argc < 2) throw Error("usage: pbr_reference regenerate|table|noise|budgets ...");
     Args a;
     a.mode = argv[1];
     for (int i = 2; i < argc; ++i) {
@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
         if (a.mode == "table") return table(a);
         if (a.mode == "noise") return noise(a);
         if (a.mode == "budgets") return budgets(a);
-        throw Error("unknown mode '" + a.mode + "' (regenerate, table, noise)");
+        throw Error("unknown mode '" + a.mode + "' (regenerate, table, noise, budgets)");
     } catch (const Error& e) {
         std::fprintf(stderr, "pbr_reference: error: %s\n", e.what());
         return 2;
