@@ -56,7 +56,8 @@ void writeFileAtomically(const std::filesystem::path& path, const std::string& c
     std::filesystem::rename(tmp, path);
 }
 
-const float kRoughnessColumns[] = {0.0f, 0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f, 0.7f, 0.8f, 0.9f, 1.0f};
+const float kRoughnessColumns[] = {0.0f, 0.1f, 0.2f, 0.3f, 0.4f, 0.5f,
+                                   0.6f, 0.7f, 0.8f, 0.9f, 1.0f};
 const float kThetaRows[] = {0.0f, 15.0f, 30.0f, 45.0f, 60.0f, 75.0f, 85.0f, 89.0f};
 const float kSliceThetaI[] = {0.0f, 15.0f, 30.0f, 45.0f, 60.0f, 75.0f};
 
@@ -77,8 +78,9 @@ void runReport(const BrdfOptions& options) {
             Material m = material;
             m.roughness = r;
             shading::BsdfParams params = shading::makeBsdfParams(m, compensation);
-            AlbedoEstimate a = directionalAlbedo(params, directionFromTheta(theta), options.samples,
-                                                 hashSeed(static_cast<uint64_t>(theta * 100), static_cast<uint64_t>(r * 100)));
+            AlbedoEstimate a = directionalAlbedo(
+                params, directionFromTheta(theta), options.samples,
+                hashSeed(static_cast<uint64_t>(theta * 100), static_cast<uint64_t>(r * 100)));
             std::printf(" %6.4f", shading::luminance(a.mean));
             csv << theta << ',' << r << ',' << a.mean.x << ',' << a.mean.y << ',' << a.mean.z << ','
                 << shading::luminance(a.standardError) << '\n';
@@ -105,7 +107,8 @@ void runReport(const BrdfOptions& options) {
         if (ec) throw Error(dir.string() + ": cannot create output folder: " + ec.message());
         writeFileAtomically(dir / "albedo.csv", csv.str());
         writeFileAtomically(dir / "slices.csv", slices.str());
-        std::printf("wrote %s and %s\n", (dir / "albedo.csv").c_str(), (dir / "slices.csv").c_str());
+        std::printf("wrote %s and %s\n", (dir / "albedo.csv").c_str(),
+                    (dir / "slices.csv").c_str());
     }
 }
 
@@ -134,8 +137,10 @@ void setup(CLI::App& app) {
                    "disable the Kulla-Conty multiple-scattering term");
     CLI::App* eval = brdf->add_subcommand(
         "eval", "print f(wi, wo) as RGB and the sampling pdf; local frame, +z is the normal");
-    eval->add_option("--wi", options->wi, "incident direction x,y,z (normalised for you)")->required();
-    eval->add_option("--wo", options->wo, "outgoing direction x,y,z (normalised for you)")->required();
+    eval->add_option("--wi", options->wi, "incident direction x,y,z (normalised for you)")
+        ->required();
+    eval->add_option("--wo", options->wo, "outgoing direction x,y,z (normalised for you)")
+        ->required();
     // eval takes the material flags too, after its own name.
     MaterialOptions* materialOptions = &options->material;
     eval->add_option("--material", materialOptions->material, "material preset or .json file");

@@ -17,8 +17,12 @@ namespace {
 int g_exitCode = 0;
 }
 
-void setExitCode(int code) { g_exitCode = code; }
-int exitCode() { return g_exitCode; }
+void setExitCode(int code) {
+    g_exitCode = code;
+}
+int exitCode() {
+    return g_exitCode;
+}
 
 // The subcommand `pbrview` runs without arguments (cmd_default.cpp decides between the GUI and a
 // headless render, or the BSDF report while those do not exist).

@@ -6,7 +6,8 @@ void MaterialOptions::add(CLI::App& command, const std::string& defaultPreset) {
     defaultPreset_ = defaultPreset;
     command.add_option("--material", material,
                        "material preset name (assets/materials/<name>.json) or a .json file; "
-                       "default " + defaultPreset);
+                       "default " +
+                           defaultPreset);
     command.add_option("--set", overrides,
                        "override one material parameter, key=value (baseColor=r,g,b; "
                        "model=disney|lambert); repeatable, applied in order");

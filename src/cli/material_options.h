@@ -17,7 +17,7 @@ struct MaterialOptions {
     void add(CLI::App& command, const std::string& defaultPreset);
     Material resolve() const;
 
-private:
+  private:
     std::string defaultPreset_;
 };
 

@@ -19,7 +19,9 @@ AlbedoEstimate directionalAlbedo(const shading::BsdfParams& params, glm::vec3 wo
         glm::vec3 u(rng.nextFloat(), std::min(ux, 0.99999994f), std::min(uy, 0.99999994f));
         shading::BsdfSample s = shading::sampleBsdf(params, wo, u);
         glm::dvec3 value(0.0);
-        if (s.pdf > 0.0f) value = glm::dvec3(s.f) * std::abs(static_cast<double>(s.wi.z)) / static_cast<double>(s.pdf);
+        if (s.pdf > 0.0f)
+            value = glm::dvec3(s.f) * std::abs(static_cast<double>(s.wi.z)) /
+                    static_cast<double>(s.pdf);
         sum += value;
         sumSquares += value * value;
     }

@@ -11,12 +11,12 @@ namespace pbr {
 constexpr int kExitBadInput = 2;
 
 class Error : public std::runtime_error {
-public:
+  public:
     explicit Error(const std::string& message, int exitCode = kExitBadInput)
         : std::runtime_error(message), exitCode_(exitCode) {}
     int exitCode() const { return exitCode_; }
 
-private:
+  private:
     int exitCode_;
 };
 

@@ -16,7 +16,8 @@ namespace {
 std::string trim(std::string_view s) {
     size_t begin = s.find_first_not_of(" \t");
     size_t end = s.find_last_not_of(" \t");
-    return begin == std::string_view::npos ? std::string() : std::string(s.substr(begin, end - begin + 1));
+    return begin == std::string_view::npos ? std::string()
+                                           : std::string(s.substr(begin, end - begin + 1));
 }
 
 float parseFloat(const std::string& text, const std::string& what) {
@@ -49,16 +50,24 @@ int parseModel(const std::string& name, const std::string& origin) {
 
 const std::vector<MaterialParameter>& materialParameters() {
     static const std::vector<MaterialParameter> parameters = {
-        {"metallic", &Material::metallic, 0.0f, 1.0f, "0 dielectric, 1 metal (baseColor becomes F0)"},
-        {"roughness", &Material::roughness, 0.0f, 1.0f, "perceptual roughness; GGX alpha = roughness^2"},
-        {"specular", &Material::specular, 0.0f, 1.0f, "dielectric F0 = 0.08 * specular (0.5 = ior 1.5)"},
-        {"specularTint", &Material::specularTint, 0.0f, 1.0f, "tints dielectric specular toward the base hue"},
-        {"anisotropic", &Material::anisotropic, 0.0f, 1.0f, "stretches the highlight along the tangent"},
+        {"metallic", &Material::metallic, 0.0f, 1.0f,
+         "0 dielectric, 1 metal (baseColor becomes F0)"},
+        {"roughness", &Material::roughness, 0.0f, 1.0f,
+         "perceptual roughness; GGX alpha = roughness^2"},
+        {"specular", &Material::specular, 0.0f, 1.0f,
+         "dielectric F0 = 0.08 * specular (0.5 = ior 1.5)"},
+        {"specularTint", &Material::specularTint, 0.0f, 1.0f,
+         "tints dielectric specular toward the base hue"},
+        {"anisotropic", &Material::anisotropic, 0.0f, 1.0f,
+         "stretches the highlight along the tangent"},
         {"sheen", &Material::sheen, 0.0f, 1.0f, "grazing sheen for cloth"},
         {"sheenTint", &Material::sheenTint, 0.0f, 1.0f, "tints sheen toward the base hue"},
-        {"clearcoat", &Material::clearcoat, 0.0f, 1.0f, "strength of a glossy ior-1.5 coat over the base"},
-        {"clearcoatGloss", &Material::clearcoatGloss, 0.0f, 1.0f, "coat glossiness: 0 satin, 1 gloss"},
-        {"subsurface", &Material::subsurface, 0.0f, 1.0f, "flattens diffuse like sub-surface scattering"},
+        {"clearcoat", &Material::clearcoat, 0.0f, 1.0f,
+         "strength of a glossy ior-1.5 coat over the base"},
+        {"clearcoatGloss", &Material::clearcoatGloss, 0.0f, 1.0f,
+         "coat glossiness: 0 satin, 1 gloss"},
+        {"subsurface", &Material::subsurface, 0.0f, 1.0f,
+         "flattens diffuse like sub-surface scattering"},
         {"transmission", &Material::transmission, 0.0f, 1.0f, "blend toward a rough glass BTDF"},
         {"ior", &Material::ior, 1.0f, 3.0f, "index of refraction of the transmissive part"},
     };
@@ -69,14 +78,15 @@ void validateMaterial(const Material& material, const std::string& origin) {
     for (int c = 0; c < 3; ++c) {
         float v = material.baseColor[c];
         if (!(v >= 0.0f && v <= 1.0f))
-            throw Error(origin + ": baseColor components must be in [0, 1], got " + std::to_string(v));
+            throw Error(origin + ": baseColor components must be in [0, 1], got " +
+                        std::to_string(v));
     }
     for (const MaterialParameter& p : materialParameters()) {
         float v = material.*p.field;
         if (!(v >= p.min && v <= p.max)) {
             std::ostringstream msg;
-            msg << origin << ": " << p.name << " = " << v << " is outside [" << p.min << ", " << p.max
-                << "]";
+            msg << origin << ": " << p.name << " = " << v << " is outside [" << p.min << ", "
+                << p.max << "]";
             throw Error(msg.str());
         }
     }
@@ -91,9 +101,11 @@ Material materialFromJson(const nlohmann::json& json, const std::string& origin)
     for (const auto& [key, value] : json.items()) {
         if (key == "baseColor") {
             if (!value.is_array() || value.size() != 3 ||
-                !std::all_of(value.begin(), value.end(), [](const auto& v) { return v.is_number(); }))
+                !std::all_of(value.begin(), value.end(),
+                             [](const auto& v) { return v.is_number(); }))
                 throw Error(origin + ": baseColor must be an array of three numbers");
-            for (int c = 0; c < 3; ++c) material.baseColor[c] = value[static_cast<size_t>(c)].get<float>();
+            for (int c = 0; c < 3; ++c)
+                material.baseColor[c] = value[static_cast<size_t>(c)].get<float>();
         } else if (key == "model") {
             if (!value.is_string()) throw Error(origin + ": model must be a string");
             material.model = parseModel(value.get<std::string>(), origin);
@@ -103,7 +115,8 @@ Material materialFromJson(const nlohmann::json& json, const std::string& origin)
             if (!value.is_number()) throw Error(origin + ": " + key + " must be a number");
             material.*p->field = value.get<float>();
         } else {
-            throw Error(origin + ": unknown material key '" + key + "' (known: " + knownKeys() + ")");
+            throw Error(origin + ": unknown material key '" + key + "' (known: " + knownKeys() +
+                        ")");
         }
     }
     validateMaterial(material, origin);
@@ -132,8 +145,10 @@ void applyMaterialOverride(Material& material, std::string_view assignment) {
             if (c >= 3) throw Error(origin + ": baseColor takes r,g,b");
             material.baseColor[c++] = parseFloat(trim(part), origin);
         }
-        if (c == 1) material.baseColor = glm::vec3(material.baseColor.x);
-        else if (c != 3) throw Error(origin + ": baseColor takes r,g,b");
+        if (c == 1)
+            material.baseColor = glm::vec3(material.baseColor.x);
+        else if (c != 3)
+            throw Error(origin + ": baseColor takes r,g,b");
     } else if (key == "model") {
         material.model = parseModel(value, origin);
     } else if (const MaterialParameter* p = findParameter(key)) {

@@ -60,15 +60,20 @@ struct Loader {
             for (int c = 0; c < width; ++c) {
                 float& v = out[i * static_cast<size_t>(width) + static_cast<size_t>(c)];
                 switch (accessor.componentType) {
-                case TINYGLTF_COMPONENT_TYPE_FLOAT: std::memcpy(&v, src + 4 * c, 4); break;
-                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = float(src[c]) / 255.0f; break;
-                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-                    uint16_t u;
-                    std::memcpy(&u, src + 2 * c, 2);
-                    v = float(u) / 65535.0f;
-                    break;
-                }
-                default: fail(std::string(what) + " accessor has an unsupported component type");
+                    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+                        std::memcpy(&v, src + 4 * c, 4);
+                        break;
+                    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+                        v = float(src[c]) / 255.0f;
+                        break;
+                    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+                        uint16_t u;
+                        std::memcpy(&u, src + 2 * c, 2);
+                        v = float(u) / 65535.0f;
+                        break;
+                    }
+                    default:
+                        fail(std::string(what) + " accessor has an unsupported component type");
                 }
                 if (!std::isfinite(v)) fail(std::string(what) + " contains NaN or infinity");
             }
@@ -84,15 +89,20 @@ struct Loader {
         for (size_t i = 0; i < accessor.count; ++i) {
             const unsigned char* src = bytes.first + i * bytes.second;
             switch (accessor.componentType) {
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: out[i] = src[0]; break;
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-                uint16_t u;
-                std::memcpy(&u, src, 2);
-                out[i] = u;
-                break;
-            }
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: std::memcpy(&out[i], src, 4); break;
-            default: fail("index accessor has an unsupported component type");
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+                    out[i] = src[0];
+                    break;
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+                    uint16_t u;
+                    std::memcpy(&u, src, 2);
+                    out[i] = u;
+                    break;
+                }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+                    std::memcpy(&out[i], src, 4);
+                    break;
+                default:
+                    fail("index accessor has an unsupported component type");
             }
             if (out[i] >= vertexCount) fail("index " + std::to_string(out[i]) + " out of range");
         }
@@ -118,8 +128,9 @@ struct Loader {
         }
         const std::vector<unsigned char>& data = model.buffers[size_t(view.buffer)].data;
         int stride = accessor.ByteStride(view);
-        size_t element = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(accessor.componentType))) *
-                         size_t(tinygltf::GetNumComponentsInType(uint32_t(accessor.type)));
+        size_t element =
+            size_t(tinygltf::GetComponentSizeInBytes(uint32_t(accessor.componentType))) *
+            size_t(tinygltf::GetNumComponentsInType(uint32_t(accessor.type)));
         size_t start = view.byteOffset + accessor.byteOffset;
         if (stride <= 0 || accessor.count == 0 ||
             start + size_t(stride) * (accessor.count - 1) + element > data.size() ||
@@ -156,7 +167,8 @@ struct Loader {
         const glm::mat3 normalMatrix = glm::inverseTranspose(linear);
         const bool mirrored = glm::determinant(linear) < 0.0f;
         for (size_t i = 0; i < count; ++i) {
-            mesh.positions.push_back(glm::vec3(world * glm::vec4(p[3 * i], p[3 * i + 1], p[3 * i + 2], 1.0f)));
+            mesh.positions.push_back(
+                glm::vec3(world * glm::vec4(p[3 * i], p[3 * i + 1], p[3 * i + 2], 1.0f)));
         }
         for (size_t t = 0; t + 2 < local.size(); t += 3) {
             uint32_t a = local[t], b = local[t + 1], c = local[t + 2];
@@ -169,7 +181,8 @@ struct Loader {
             return it == primitive.attributes.end() ? -1 : it->second;
         };
         auto checkCount = [&](const std::vector<float>& values, int width, const char* name) {
-            if (values.size() != count * size_t(width)) fail(std::string(name) + " count differs from POSITION");
+            if (values.size() != count * size_t(width))
+                fail(std::string(name) + " count differs from POSITION");
         };
         if (int uv = attribute("TEXCOORD_0"); uv >= 0) {
             std::vector<float> t = readFloats(uv, 2, "TEXCOORD_0");
@@ -182,7 +195,8 @@ struct Loader {
             std::vector<float> v = readFloats(n, 3, "NORMAL");
             checkCount(v, 3, "NORMAL");
             for (size_t i = 0; i < count; ++i) {
-                mesh.normals.push_back(safeNormalize(normalMatrix * glm::vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2])));
+                mesh.normals.push_back(
+                    safeNormalize(normalMatrix * glm::vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2])));
             }
         } else {
             computeNormals(base, count);
@@ -302,7 +316,8 @@ struct Loader {
         const glm::mat4 world = parent * local;
         if (node.mesh >= 0) {
             if (size_t(node.mesh) >= model.meshes.size()) fail("mesh index out of range");
-            for (const tinygltf::Primitive& primitive : model.meshes[size_t(node.mesh)].primitives) {
+            for (const tinygltf::Primitive& primitive :
+                 model.meshes[size_t(node.mesh)].primitives) {
                 addPrimitive(primitive, world);
             }
         }

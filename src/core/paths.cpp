@@ -9,7 +9,11 @@ std::filesystem::path dataDir() {
     return PBRVIEW_SOURCE_DIR;
 }
 
-std::filesystem::path assetsDir() { return dataDir() / "assets"; }
-std::filesystem::path shadersDir() { return dataDir() / "shaders"; }
+std::filesystem::path assetsDir() {
+    return dataDir() / "assets";
+}
+std::filesystem::path shadersDir() {
+    return dataDir() / "shaders";
+}
 
 }  // namespace pbr

@@ -7,7 +7,7 @@
 namespace pbr {
 
 class Pcg32 {
-public:
+  public:
     explicit Pcg32(uint64_t seed, uint64_t stream = 0x5851f42d4c957f2dULL) {
         increment_ = (stream << 1u) | 1u;
         state_ = 0;
@@ -27,7 +27,7 @@ public:
     // Uniform in [0, 1): the top 24 bits, so the result is exactly representable and never 1.
     float nextFloat() { return static_cast<float>(nextUint() >> 8) * 0x1p-24f; }
 
-private:
+  private:
     uint64_t state_;
     uint64_t increment_;
 };

@@ -46,9 +46,12 @@ int parseTonemap(const std::string& name) {
 
 const char* tonemapName(int tonemap) {
     switch (tonemap) {
-        case shading::TONEMAP_LINEAR: return "linear";
-        case shading::TONEMAP_ACES: return "aces";
-        default: return "neutral";
+        case shading::TONEMAP_LINEAR:
+            return "linear";
+        case shading::TONEMAP_ACES:
+            return "aces";
+        default:
+            return "neutral";
     }
 }
 
@@ -88,8 +91,8 @@ void parseSize(const std::string& text, int& width, int& height) {
         int v = 0;
         auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
         if (ec != std::errc() || ptr != part.data() + part.size() || v < 1 || v > kMaxImageSide)
-            throw Error("size '" + text + "': expected WxH with 1 <= W, H <= " +
-                        std::to_string(kMaxImageSide));
+            throw Error("size '" + text +
+                        "': expected WxH with 1 <= W, H <= " + std::to_string(kMaxImageSide));
         return v;
     };
     if (x == std::string::npos) throw Error("size '" + text + "': expected WxH, e.g. 512x512");
@@ -117,12 +120,14 @@ void applySceneJson(Scene& scene, const nlohmann::json& json, const std::string&
         } else if (key == "camera") {
             if (!value.is_object()) throw Error(origin + ": 'camera' must be an object");
             for (const auto& [ckey, cvalue] : value.items()) {
-                if (ckey == "azimuth") scene.camera.azimuthDeg = numberField(value, "azimuth", origin);
+                if (ckey == "azimuth")
+                    scene.camera.azimuthDeg = numberField(value, "azimuth", origin);
                 else if (ckey == "elevation")
                     scene.camera.elevationDeg = numberField(value, "elevation", origin);
                 else if (ckey == "distance")
                     scene.camera.distance = numberField(value, "distance", origin);
-                else if (ckey == "fov") scene.camera.fovYDeg = numberField(value, "fov", origin);
+                else if (ckey == "fov")
+                    scene.camera.fovYDeg = numberField(value, "fov", origin);
                 else if (ckey == "target") {
                     if (!cvalue.is_array() || cvalue.size() != 3)
                         throw Error(origin + ": camera target must be [x, y, z]");
@@ -138,15 +143,17 @@ void applySceneJson(Scene& scene, const nlohmann::json& json, const std::string&
             if (!value.is_array() || value.size() != 2 || !value[0].is_number_integer() ||
                 !value[1].is_number_integer())
                 throw Error(origin + ": 'size' must be [width, height]");
-            parseSize(std::to_string(value[0].get<int>()) + "x" + std::to_string(value[1].get<int>()),
-                      scene.view.width, scene.view.height);
+            parseSize(
+                std::to_string(value[0].get<int>()) + "x" + std::to_string(value[1].get<int>()),
+                scene.view.width, scene.view.height);
         } else if (key == "exposure") {
             scene.view.exposureEv = numberField(json, "exposure", origin);
         } else if (key == "tonemap") {
             scene.view.tonemap = parseTonemap(stringField(value, "tonemap", origin));
         } else if (key == "background") {
             if (value.is_array()) {
-                if (value.size() != 3) throw Error(origin + ": background colour must be [r, g, b]");
+                if (value.size() != 3)
+                    throw Error(origin + ": background colour must be [r, g, b]");
                 scene.view.background.kind = BackgroundKind::Color;
                 for (int c = 0; c < 3; ++c)
                     scene.view.background.color[c] = value[static_cast<size_t>(c)].get<float>();
@@ -154,7 +161,8 @@ void applySceneJson(Scene& scene, const nlohmann::json& json, const std::string&
                 scene.view.background = parseBackground(stringField(value, "background", origin));
             }
         } else if (key == "energyCompensation") {
-            if (!value.is_boolean()) throw Error(origin + ": 'energyCompensation' must be true or false");
+            if (!value.is_boolean())
+                throw Error(origin + ": 'energyCompensation' must be true or false");
             scene.energyCompensation = value.get<bool>();
         } else {
             throw Error(origin + ": unknown scene key '" + key + "'");
@@ -186,18 +194,25 @@ nlohmann::json sceneToJson(const Scene& scene) {
     json["material"] = materialToJson(scene.material);
     json["environment"] = scene.environment;
     json["environmentRotation"] = scene.environmentRotationDeg;
-    json["camera"] = {{"azimuth", scene.camera.azimuthDeg},
-                      {"elevation", scene.camera.elevationDeg},
-                      {"distance", scene.camera.distance},
-                      {"fov", scene.camera.fovYDeg},
-                      {"target", {scene.camera.target.x, scene.camera.target.y, scene.camera.target.z}}};
+    json["camera"] = {
+        {"azimuth", scene.camera.azimuthDeg},
+        {"elevation", scene.camera.elevationDeg},
+        {"distance", scene.camera.distance},
+        {"fov", scene.camera.fovYDeg},
+        {"target", {scene.camera.target.x, scene.camera.target.y, scene.camera.target.z}}};
     json["size"] = {scene.view.width, scene.view.height};
     json["exposure"] = scene.view.exposureEv;
     json["tonemap"] = tonemapName(scene.view.tonemap);
     switch (scene.view.background.kind) {
-        case BackgroundKind::Environment: json["background"] = "env"; break;
-        case BackgroundKind::Blurred: json["background"] = "blur"; break;
-        case BackgroundKind::Transparent: json["background"] = "transparent"; break;
+        case BackgroundKind::Environment:
+            json["background"] = "env";
+            break;
+        case BackgroundKind::Blurred:
+            json["background"] = "blur";
+            break;
+        case BackgroundKind::Transparent:
+            json["background"] = "transparent";
+            break;
         case BackgroundKind::Color: {
             const glm::vec3& c = scene.view.background.color;
             json["background"] = {c.x, c.y, c.z};

@@ -73,8 +73,8 @@ ChiSquareResult chiSquareTest(const std::function<bool(Pcg32&, glm::vec3&)>& sam
     // pdf *at* theta = pi/2, where a reflection pdf jumps to 0, and so gives the first row below
     // the horizon expected samples it can never receive (that false mass was 0.2% at GGX alpha 1).
     const int nodes = 5;
-    const double gaussX[nodes] = {-0.9061798459386640, -0.5384693101056831, 0.0,
-                                  0.5384693101056831, 0.9061798459386640};
+    const double gaussX[nodes] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                  0.9061798459386640};
     const double gaussW[nodes] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
                                   0.4786286704993665, 0.2369268850561891};
     for (int ti = 0; ti < thetaBins; ++ti) {
@@ -97,7 +97,8 @@ ChiSquareResult chiSquareTest(const std::function<bool(Pcg32&, glm::vec3&)>& sam
     // Pearson's chi-square over cells sorted by expected count, merging the small ones (pbrt).
     std::vector<size_t> order(observed.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return expected[a] < expected[b]; });
+    std::sort(order.begin(), order.end(),
+              [&](size_t a, size_t b) { return expected[a] < expected[b]; });
     double pooledExpected = 0.0, pooledObserved = 0.0;
     int pooledCells = 0;
     double chi2 = 0.0;
@@ -144,7 +145,8 @@ ChiSquareResult chiSquareTest(const std::function<bool(Pcg32&, glm::vec3&)>& sam
             const std::vector<double>& table = pass == 0 ? observed : expected;
             out << (pass == 0 ? "observed\n" : "expected\n");
             for (int ti = 0; ti < thetaBins; ++ti) {
-                for (int pi = 0; pi < phiBins; ++pi) out << table[static_cast<size_t>(ti * phiBins + pi)] << ' ';
+                for (int pi = 0; pi < phiBins; ++pi)
+                    out << table[static_cast<size_t>(ti * phiBins + pi)] << ' ';
                 out << '\n';
             }
         }

@@ -17,7 +17,9 @@ using namespace shading;
 // GGX albedo at roughness >= 0.2 by < 2e-4 (measured), well inside every tolerance below.
 constexpr int kGrid = 256;
 
-glm::vec3 woAtMu(float mu) { return glm::vec3(std::sqrt(1.0f - mu * mu), 0.0f, mu); }
+glm::vec3 woAtMu(float mu) {
+    return glm::vec3(std::sqrt(1.0f - mu * mu), 0.0f, mu);
+}
 
 // integral over the upper hemisphere of lobe(wo, wi) * cos(theta_i).
 double hemisphereAlbedo(const std::function<double(glm::vec3, glm::vec3)>& lobe, glm::vec3 wo,
@@ -51,7 +53,8 @@ TEST(Energy, LambertEqualsAlbedo) {
     for (float mu : kMus) {
         glm::vec3 wo = woAtMu(mu);
         for (int c = 0; c < 3; ++c) {
-            double a = hemisphereAlbedo([&](glm::vec3 o, glm::vec3 i) { return evalBsdf(p, o, i)[c]; }, wo);
+            double a = hemisphereAlbedo(
+                [&](glm::vec3 o, glm::vec3 i) { return evalBsdf(p, o, i)[c]; }, wo);
             EXPECT_NEAR(a, m.baseColor[c], 1e-3) << "mu " << mu << " channel " << c;
         }
     }
@@ -63,12 +66,14 @@ TEST(Energy, LambertEqualsAlbedo) {
 TEST(Energy, BurleyDiffuseOvershootIsTheMeasuredOne) {
     double maxAlbedo = 0.0;
     float argMu = 0, argRoughness = 0;
-    std::printf("Burley diffuse albedo (baseColor 1)\n  mu\\rough   0.00   0.25   0.50   0.75   1.00\n");
+    std::printf(
+        "Burley diffuse albedo (baseColor 1)\n  mu\\rough   0.00   0.25   0.50   0.75   1.00\n");
     // Down to mu = 0.001 (89.94 degrees): the overshoot grows toward grazing and saturates there.
     for (float mu : {1.0f, 0.8f, 0.6f, 0.4f, 0.2f, 0.1f, 0.05f, 0.02f, 0.01f, 0.001f}) {
         std::printf("  %5.2f   ", mu);
         for (float r : {0.0f, 0.25f, 0.5f, 0.75f, 1.0f}) {
-            double a = hemisphereAlbedo([&](glm::vec3 o, glm::vec3 i) { return burley(o, i, r); }, woAtMu(mu));
+            double a = hemisphereAlbedo([&](glm::vec3 o, glm::vec3 i) { return burley(o, i, r); },
+                                        woAtMu(mu));
             std::printf(" %6.4f", a);
             if (a > maxAlbedo) {
                 maxAlbedo = a;
@@ -88,9 +93,10 @@ TEST(Energy, SubsurfaceLobeMeasured) {
     double maxAlbedo = 0.0;
     for (float mu : {1.0f, 0.6f, 0.2f, 0.05f, 0.01f, 0.001f})
         for (float r : {0.0f, 0.5f, 1.0f})
-            maxAlbedo = std::max(maxAlbedo, hemisphereAlbedo([&](glm::vec3 o, glm::vec3 i) {
-                                     return subsurfaceHK(o, i, r);
-                                 }, woAtMu(mu)));
+            maxAlbedo = std::max(
+                maxAlbedo,
+                hemisphereAlbedo([&](glm::vec3 o, glm::vec3 i) { return subsurfaceHK(o, i, r); },
+                                 woAtMu(mu)));
     std::printf("Hanrahan-Krueger-like subsurface lobe: max albedo %.4f\n", maxAlbedo);
     EXPECT_LE(maxAlbedo, kMaxSubsurfaceAlbedo + 2e-3);
 }
@@ -98,10 +104,12 @@ TEST(Energy, SubsurfaceLobeMeasured) {
 TEST(Energy, SheenBelowQuarter) {
     // lobeProbabilities() assumes the sheen albedo is below 0.25 for sheen colour 1.
     for (float mu : kMus) {
-        double a = hemisphereAlbedo([](glm::vec3 o, glm::vec3 i) {
-            glm::vec3 m = glm::normalize(o + i);
-            return evalSheen(glm::vec3(1.0f), saturate(glm::dot(i, m))).x;
-        }, woAtMu(mu));
+        double a = hemisphereAlbedo(
+            [](glm::vec3 o, glm::vec3 i) {
+                glm::vec3 m = glm::normalize(o + i);
+                return evalSheen(glm::vec3(1.0f), saturate(glm::dot(i, m))).x;
+            },
+            woAtMu(mu));
         EXPECT_LE(a, 0.25) << "mu " << mu;
     }
 }
@@ -139,11 +147,13 @@ TEST(Energy, ClearcoatAtMostOne) {
                     return double(D_GTR1(m.z, alpha) * V_SmithGTR1Correlated(o, i, alpha));
                 },
                 [&](glm::vec3 o, Pcg32& rng) {
-                    glm::vec3 wi = glm::reflect(-o, sampleGtr1(glm::vec2(rng.nextFloat(), rng.nextFloat()), alpha));
+                    glm::vec3 wi = glm::reflect(
+                        -o, sampleGtr1(glm::vec2(rng.nextFloat(), rng.nextFloat()), alpha));
                     return wi.z > 0.0f ? wi : glm::vec3(0.0f);
                 },
-                [&](glm::vec3 o, glm::vec3 i) { return double(pdfClearcoat(o, i, alpha)); }, woAtMu(mu),
-                1 << 18, hashSeed(static_cast<uint64_t>(gloss * 10), static_cast<uint64_t>(mu * 100)));
+                [&](glm::vec3 o, glm::vec3 i) { return double(pdfClearcoat(o, i, alpha)); },
+                woAtMu(mu), 1 << 18,
+                hashSeed(static_cast<uint64_t>(gloss * 10), static_cast<uint64_t>(mu * 100)));
             EXPECT_LE(mean, 1.01 + 3.0 * se) << "gloss " << gloss << " mu " << mu;
             if (mu == 1.0f) {
                 EXPECT_GT(mean, 0.75) << "gloss " << gloss;
@@ -166,12 +176,19 @@ TEST(Energy, DielectricAtMostOne) {
                         return f;
                     },
                     [&](glm::vec3 o, Pcg32& rng) {
-                        return sampleDielectric(o, glm::vec3(rng.nextFloat(), rng.nextFloat(), rng.nextFloat()), eta, alpha, alpha);
+                        return sampleDielectric(
+                            o, glm::vec3(rng.nextFloat(), rng.nextFloat(), rng.nextFloat()), eta,
+                            alpha, alpha);
                     },
-                    [&](glm::vec3 o, glm::vec3 i) { return double(pdfDielectric(o, i, eta, alpha, alpha)); },
+                    [&](glm::vec3 o, glm::vec3 i) {
+                        return double(pdfDielectric(o, i, eta, alpha, alpha));
+                    },
                     glm::vec3(std::sqrt(1.0f - mu * mu), 0.0f, mu), 1 << 16,
-                    hashSeed(static_cast<uint64_t>(roughness * 10), static_cast<uint64_t>(eta * 100), static_cast<uint64_t>(mu * 10 + 10)));
-                EXPECT_LE(mean, 1.01 + 3.0 * se) << "roughness " << roughness << " eta " << eta << " mu " << mu;
+                    hashSeed(static_cast<uint64_t>(roughness * 10),
+                             static_cast<uint64_t>(eta * 100),
+                             static_cast<uint64_t>(mu * 10 + 10)));
+                EXPECT_LE(mean, 1.01 + 3.0 * se)
+                    << "roughness " << roughness << " eta " << eta << " mu " << mu;
                 // A smooth interface is lossless: R + T = 1 (single scattering loses nothing).
                 if (roughness == 0.0f) {
                     EXPECT_NEAR(mean, 1.0, 2e-3) << "eta " << eta << " mu " << mu;
@@ -198,7 +215,8 @@ TEST(Energy, GgxCompensationRestoresWhiteFurnace) {
             m.metallic = 1.0f;
             m.roughness = r;
             glm::vec3 wo = woAtMu(mu);
-            uint64_t seed = hashSeed(static_cast<uint64_t>(mu * 100), static_cast<uint64_t>(r * 100));
+            uint64_t seed =
+                hashSeed(static_cast<uint64_t>(mu * 100), static_cast<uint64_t>(r * 100));
             AlbedoEstimate single = directionalAlbedo(makeBsdfParams(m, false), wo, 1 << 16, seed);
             AlbedoEstimate total = directionalAlbedo(makeBsdfParams(m, true), wo, 1 << 16, seed);
             std::printf(" %6.4f/%6.4f", single.mean.x, total.mean.x);
@@ -223,7 +241,8 @@ TEST(Energy, MsTableConverged) {
     float worst = 0.0f;
     for (size_t i = 0; i < coarse.texels.size(); ++i)
         worst = std::max(worst, glm::length(coarse.texels[i] - table.texels[i]));
-    std::printf("MS table: max |E_%d - E_%d| = %.2e\n", kMsTableSamples / 4, kMsTableSamples, worst);
+    std::printf("MS table: max |E_%d - E_%d| = %.2e\n", kMsTableSamples / 4, kMsTableSamples,
+                worst);
     EXPECT_LT(worst, 1e-3f);
 }
 
@@ -249,11 +268,15 @@ TEST(Energy, EstimatorMatchesQuadrature) {
         BsdfParams p = makeBsdfParams(materials[k], true);
         for (float mu : {0.9f, 0.5f, 0.2f}) {
             glm::vec3 wo = woAtMu(mu);
-            AlbedoEstimate mc = directionalAlbedo(p, wo, 1 << 20, hashSeed(k, static_cast<uint64_t>(mu * 10)));
+            AlbedoEstimate mc =
+                directionalAlbedo(p, wo, 1 << 20, hashSeed(k, static_cast<uint64_t>(mu * 10)));
             for (int c = 0; c < 3; ++c) {
-                double q = integrateSphere([&](glm::vec3 wi) { return evalBsdf(p, wo, wi)[c] * std::abs(wi.z); }, 512, false);
+                double q = integrateSphere(
+                    [&](glm::vec3 wi) { return evalBsdf(p, wo, wi)[c] * std::abs(wi.z); }, 512,
+                    false);
                 EXPECT_NEAR(mc.mean[c], q, 3.0 * mc.standardError[c] + 1e-4)
-                    << names[k] << " mu " << mu << " channel " << c << " se " << mc.standardError[c];
+                    << names[k] << " mu " << mu << " channel " << c << " se "
+                    << mc.standardError[c];
             }
         }
     }

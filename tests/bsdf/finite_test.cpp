@@ -15,9 +15,12 @@ bool finiteNonNegative(glm::vec3 v) {
     return true;
 }
 
-bool finiteNonNegative(float x) { return std::isfinite(x) && x >= 0.0f; }
+bool finiteNonNegative(float x) {
+    return std::isfinite(x) && x >= 0.0f;
+}
 
-void checkAll(const BsdfParams& p, glm::vec3 wo, glm::vec3 wi, glm::vec3 u, const char* what, int& failures) {
+void checkAll(const BsdfParams& p, glm::vec3 wo, glm::vec3 wi, glm::vec3 u, const char* what,
+              int& failures) {
     glm::vec3 f = evalBsdf(p, wo, wi);
     float pdf = pdfBsdf(p, wo, wi);
     BsdfSample s = sampleBsdf(p, wo, u);
@@ -25,9 +28,10 @@ void checkAll(const BsdfParams& p, glm::vec3 wo, glm::vec3 wi, glm::vec3 u, cons
               finiteNonNegative(s.pdf) && std::isfinite(s.wi.x) && std::isfinite(s.wi.y) &&
               std::isfinite(s.wi.z);
     if (!ok && failures++ < 10) {
-        ADD_FAILURE() << what << ": wo (" << wo.x << "," << wo.y << "," << wo.z << ") wi (" << wi.x << ","
-                      << wi.y << "," << wi.z << ") f (" << f.x << "," << f.y << "," << f.z << ") pdf " << pdf
-                      << " sample f (" << s.f.x << "," << s.f.y << "," << s.f.z << ") pdf " << s.pdf;
+        ADD_FAILURE() << what << ": wo (" << wo.x << "," << wo.y << "," << wo.z << ") wi (" << wi.x
+                      << "," << wi.y << "," << wi.z << ") f (" << f.x << "," << f.y << "," << f.z
+                      << ") pdf " << pdf << " sample f (" << s.f.x << "," << s.f.y << "," << s.f.z
+                      << ") pdf " << s.pdf;
     }
 }
 
@@ -52,14 +56,41 @@ TEST(Finite, DegenerateInputs) {
     for (int k = 0; k < 40; ++k) {
         Material m = randomMaterial(rng);
         switch (k % 8) {
-            case 0: m.roughness = 0.0f; break;
-            case 1: m.roughness = 1.0f; break;
-            case 2: m.anisotropic = 1.0f; m.roughness = 0.0f; break;
-            case 3: m.anisotropic = 1.0f; m.roughness = 1.0f; break;
-            case 4: m.ior = 1.0f; m.transmission = 1.0f; m.metallic = 0.0f; break;
-            case 5: m.ior = 1.0f; m.roughness = 0.0f; m.transmission = 1.0f; break;
-            case 6: m.baseColor = glm::vec3(0.0f); m.specular = 0.0f; m.sheen = 0.0f; m.clearcoat = 0.0f; break;
-            case 7: m.baseColor = glm::vec3(1.0f); m.metallic = 1.0f; m.roughness = 0.0f; break;
+            case 0:
+                m.roughness = 0.0f;
+                break;
+            case 1:
+                m.roughness = 1.0f;
+                break;
+            case 2:
+                m.anisotropic = 1.0f;
+                m.roughness = 0.0f;
+                break;
+            case 3:
+                m.anisotropic = 1.0f;
+                m.roughness = 1.0f;
+                break;
+            case 4:
+                m.ior = 1.0f;
+                m.transmission = 1.0f;
+                m.metallic = 0.0f;
+                break;
+            case 5:
+                m.ior = 1.0f;
+                m.roughness = 0.0f;
+                m.transmission = 1.0f;
+                break;
+            case 6:
+                m.baseColor = glm::vec3(0.0f);
+                m.specular = 0.0f;
+                m.sheen = 0.0f;
+                m.clearcoat = 0.0f;
+                break;
+            case 7:
+                m.baseColor = glm::vec3(1.0f);
+                m.metallic = 1.0f;
+                m.roughness = 0.0f;
+                break;
         }
         if (k % 5 == 0) m.model = MATERIAL_MODEL_LAMBERT;
         materials.push_back(m);
@@ -73,7 +104,8 @@ TEST(Finite, DegenerateInputs) {
         dirs.push_back(glm::vec3(-r * 0.6f, r * 0.8f, z));
     }
     std::vector<glm::vec3> us = {glm::vec3(0.0f), glm::vec3(0.99999994f), glm::vec3(0.5f),
-                                 glm::vec3(0.0f, 0.99999994f, 0.0f), glm::vec3(0.99999994f, 0.0f, 0.5f)};
+                                 glm::vec3(0.0f, 0.99999994f, 0.0f),
+                                 glm::vec3(0.99999994f, 0.0f, 0.5f)};
     int failures = 0;
     for (const Material& m : materials) {
         for (bool compensation : {false, true}) {

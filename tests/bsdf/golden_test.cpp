@@ -20,12 +20,23 @@ struct GoldenInput {
 
 std::vector<Material> goldenMaterials() {
     std::vector<Material> ms(6, makeDefaultMaterial());
-    ms[0].baseColor = glm::vec3(0.8f, 0.05f, 0.05f); ms[0].roughness = 0.35f;
-    ms[1].metallic = 1.0f; ms[1].baseColor = glm::vec3(1.0f, 0.766f, 0.336f); ms[1].roughness = 0.15f;
-    ms[2].metallic = 0.6f; ms[2].roughness = 0.4f; ms[2].clearcoat = 1.0f; ms[2].clearcoatGloss = 0.95f;
-    ms[3].roughness = 1.0f; ms[3].sheen = 1.0f; ms[3].subsurface = 1.0f;
-    ms[4].transmission = 1.0f; ms[4].roughness = 0.3f;
-    ms[5].metallic = 1.0f; ms[5].roughness = 0.35f; ms[5].anisotropic = 0.8f;
+    ms[0].baseColor = glm::vec3(0.8f, 0.05f, 0.05f);
+    ms[0].roughness = 0.35f;
+    ms[1].metallic = 1.0f;
+    ms[1].baseColor = glm::vec3(1.0f, 0.766f, 0.336f);
+    ms[1].roughness = 0.15f;
+    ms[2].metallic = 0.6f;
+    ms[2].roughness = 0.4f;
+    ms[2].clearcoat = 1.0f;
+    ms[2].clearcoatGloss = 0.95f;
+    ms[3].roughness = 1.0f;
+    ms[3].sheen = 1.0f;
+    ms[3].subsurface = 1.0f;
+    ms[4].transmission = 1.0f;
+    ms[4].roughness = 0.3f;
+    ms[5].metallic = 1.0f;
+    ms[5].roughness = 0.35f;
+    ms[5].anisotropic = 0.8f;
     return ms;
 }
 

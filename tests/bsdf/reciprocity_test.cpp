@@ -28,28 +28,41 @@ void expectReciprocal(const std::function<glm::vec3(glm::vec3, glm::vec3)>& f, c
     EXPECT_EQ(failures, 0) << lobe;
 }
 
-glm::vec3 halfVector(glm::vec3 wo, glm::vec3 wi) { return glm::normalize(wo + wi); }
+glm::vec3 halfVector(glm::vec3 wo, glm::vec3 wi) {
+    return glm::normalize(wo + wi);
+}
 
 TEST(Reciprocity, EveryReflectionLobe) {
     expectReciprocal([](glm::vec3, glm::vec3) { return glm::vec3(Fd_Lambert()); }, "lambert");
-    expectReciprocal([](glm::vec3 o, glm::vec3 i) {
-        return glm::vec3(Fd_Burley(o.z, i.z, halfAngleCosine(o, i), 0.7f));
-    }, "burley");
-    expectReciprocal([](glm::vec3 o, glm::vec3 i) {
-        return glm::vec3(Fd_SubsurfaceHK(o.z, i.z, halfAngleCosine(o, i), 0.7f));
-    }, "subsurface");
-    expectReciprocal([](glm::vec3 o, glm::vec3 i) {
-        return evalSheen(glm::vec3(1.0f, 0.5f, 0.2f), halfAngleCosine(o, i));
-    }, "sheen");
-    expectReciprocal([](glm::vec3 o, glm::vec3 i) {
-        return evalSpecularGGX(o, i, halfVector(o, i), glm::vec3(0.9f, 0.6f, 0.3f), 0.3f, 0.08f);
-    }, "ggx anisotropic");
-    expectReciprocal([](glm::vec3 o, glm::vec3 i) {
-        return glm::vec3(evalClearcoat(o, i, halfVector(o, i), 0.05f));
-    }, "clearcoat");
-    expectReciprocal([](glm::vec3 o, glm::vec3 i) {
-        return glm::vec3(evalDielectric(o, i, 1.5f, 0.2f, 0.4f));
-    }, "dielectric reflection");
+    expectReciprocal(
+        [](glm::vec3 o, glm::vec3 i) {
+            return glm::vec3(Fd_Burley(o.z, i.z, halfAngleCosine(o, i), 0.7f));
+        },
+        "burley");
+    expectReciprocal(
+        [](glm::vec3 o, glm::vec3 i) {
+            return glm::vec3(Fd_SubsurfaceHK(o.z, i.z, halfAngleCosine(o, i), 0.7f));
+        },
+        "subsurface");
+    expectReciprocal(
+        [](glm::vec3 o, glm::vec3 i) {
+            return evalSheen(glm::vec3(1.0f, 0.5f, 0.2f), halfAngleCosine(o, i));
+        },
+        "sheen");
+    expectReciprocal(
+        [](glm::vec3 o, glm::vec3 i) {
+            return evalSpecularGGX(o, i, halfVector(o, i), glm::vec3(0.9f, 0.6f, 0.3f), 0.3f,
+                                   0.08f);
+        },
+        "ggx anisotropic");
+    expectReciprocal(
+        [](glm::vec3 o, glm::vec3 i) {
+            return glm::vec3(evalClearcoat(o, i, halfVector(o, i), 0.05f));
+        },
+        "clearcoat");
+    expectReciprocal(
+        [](glm::vec3 o, glm::vec3 i) { return glm::vec3(evalDielectric(o, i, 1.5f, 0.2f, 0.4f)); },
+        "dielectric reflection");
 }
 
 TEST(Reciprocity, WholeReflectionBsdf) {

@@ -26,16 +26,26 @@ glm::vec3 viewAt(float thetaDeg, float phiDeg) {
     return glm::vec3(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
 }
 
-glm::vec2 random2(Pcg32& rng) { return glm::vec2(rng.nextFloat(), rng.nextFloat()); }
+glm::vec2 random2(Pcg32& rng) {
+    return glm::vec2(rng.nextFloat(), rng.nextFloat());
+}
 
 std::vector<SamplerCase> allCases() {
     std::vector<SamplerCase> cases;
     cases.push_back({"cosine",
-                     [](Pcg32& rng, glm::vec3& w) { w = sampleCosineHemisphere(random2(rng)); return true; },
+                     [](Pcg32& rng, glm::vec3& w) {
+                         w = sampleCosineHemisphere(random2(rng));
+                         return true;
+                     },
                      [](glm::vec3 w) { return double(pdfCosineHemisphere(w)); }});
-    struct Aniso { float ax, ay, theta, phi; };
-    const Aniso ggxSets[] = {{0.3f, 0.3f, 30, 0}, {0.6f, 0.6f, 70, 40}, {0.2f, 0.5f, 45, 120},
-                             {1.0f, 1.0f, 10, 0}, {0.4f, 0.1f, 80, 200}};
+    struct Aniso {
+        float ax, ay, theta, phi;
+    };
+    const Aniso ggxSets[] = {{0.3f, 0.3f, 30, 0},
+                             {0.6f, 0.6f, 70, 40},
+                             {0.2f, 0.5f, 45, 120},
+                             {1.0f, 1.0f, 10, 0},
+                             {0.4f, 0.1f, 80, 200}};
     for (const Aniso& s : ggxSets) {
         glm::vec3 wo = viewAt(s.theta, s.phi);
         char label[96];
@@ -68,43 +78,86 @@ std::vector<SamplerCase> allCases() {
                          },
                          [=](glm::vec3 w) { return double(pdfClearcoat(wo, w, alpha)); }});
     }
-    struct Glass { float alpha, eta, theta; };
-    const Glass glassSets[] = {{0.3f, 1.5f, 30}, {0.5f, 1.33f, 70}, {0.2f, 2.0f, 10},
-                               {0.4f, 1.5f, 150}, {0.6f, 1.5f, 120}};
+    struct Glass {
+        float alpha, eta, theta;
+    };
+    const Glass glassSets[] = {{0.3f, 1.5f, 30},
+                               {0.5f, 1.33f, 70},
+                               {0.2f, 2.0f, 10},
+                               {0.4f, 1.5f, 150},
+                               {0.6f, 1.5f, 120}};
     for (const Glass& s : glassSets) {
         glm::vec3 wo = viewAt(s.theta, 60);
         char label[64];
-        std::snprintf(label, sizeof label, "dielectric_a%.1f_eta%.2f_theta%.0f", s.alpha, s.eta, s.theta);
-        cases.push_back({label,
-                         [=](Pcg32& rng, glm::vec3& w) {
-                             w = sampleDielectric(wo, glm::vec3(rng.nextFloat(), rng.nextFloat(), rng.nextFloat()),
-                                                  s.eta, s.alpha, s.alpha);
-                             return glm::dot(w, w) > 0.0f;
-                         },
-                         [=](glm::vec3 w) { return double(pdfDielectric(wo, w, s.eta, s.alpha, s.alpha)); }});
+        std::snprintf(label, sizeof label, "dielectric_a%.1f_eta%.2f_theta%.0f", s.alpha, s.eta,
+                      s.theta);
+        cases.push_back(
+            {label,
+             [=](Pcg32& rng, glm::vec3& w) {
+                 w = sampleDielectric(wo,
+                                      glm::vec3(rng.nextFloat(), rng.nextFloat(), rng.nextFloat()),
+                                      s.eta, s.alpha, s.alpha);
+                 return glm::dot(w, w) > 0.0f;
+             },
+             [=](glm::vec3 w) { return double(pdfDielectric(wo, w, s.eta, s.alpha, s.alpha)); }});
     }
     // The combined sampler on whole materials.
-    struct Combined { const char* name; Material m; float theta; };
+    struct Combined {
+        const char* name;
+        Material m;
+        float theta;
+    };
     std::vector<Combined> combined;
     auto add = [&](const char* name, float theta, auto edit) {
         Material m = makeDefaultMaterial();
         edit(m);
         combined.push_back({name, m, theta});
     };
-    add("plastic", 40, [](Material& m) { m.baseColor = glm::vec3(0.8f, 0.1f, 0.1f); m.roughness = 0.4f; });
-    add("metal_aniso", 60, [](Material& m) { m.metallic = 1.0f; m.roughness = 0.5f; m.anisotropic = 0.7f; });
-    add("coated", 30, [](Material& m) { m.roughness = 0.7f; m.clearcoat = 1.0f; m.clearcoatGloss = 0.2f; });
-    add("sheen_subsurface", 75, [](Material& m) { m.sheen = 1.0f; m.subsurface = 1.0f; m.roughness = 0.9f; });
-    add("glass_rough", 50, [](Material& m) { m.transmission = 1.0f; m.roughness = 0.5f; });
-    add("glass_inside", 140, [](Material& m) { m.transmission = 1.0f; m.roughness = 0.6f; m.ior = 1.4f; });
-    add("mixed", 65, [](Material& m) { m.metallic = 0.3f; m.transmission = 0.5f; m.roughness = 0.55f; m.clearcoat = 0.5f; m.clearcoatGloss = 0.0f; m.sheen = 0.5f; });
+    add("plastic", 40, [](Material& m) {
+        m.baseColor = glm::vec3(0.8f, 0.1f, 0.1f);
+        m.roughness = 0.4f;
+    });
+    add("metal_aniso", 60, [](Material& m) {
+        m.metallic = 1.0f;
+        m.roughness = 0.5f;
+        m.anisotropic = 0.7f;
+    });
+    add("coated", 30, [](Material& m) {
+        m.roughness = 0.7f;
+        m.clearcoat = 1.0f;
+        m.clearcoatGloss = 0.2f;
+    });
+    add("sheen_subsurface", 75, [](Material& m) {
+        m.sheen = 1.0f;
+        m.subsurface = 1.0f;
+        m.roughness = 0.9f;
+    });
+    add("glass_rough", 50, [](Material& m) {
+        m.transmission = 1.0f;
+        m.roughness = 0.5f;
+    });
+    add("glass_inside", 140, [](Material& m) {
+        m.transmission = 1.0f;
+        m.roughness = 0.6f;
+        m.ior = 1.4f;
+    });
+    add("mixed", 65, [](Material& m) {
+        m.metallic = 0.3f;
+        m.transmission = 0.5f;
+        m.roughness = 0.55f;
+        m.clearcoat = 0.5f;
+        m.clearcoatGloss = 0.0f;
+        m.sheen = 0.5f;
+    });
     add("lambert", 20, [](Material& m) { m.model = MATERIAL_MODEL_LAMBERT; });
     for (const Combined& c : combined) {
         BsdfParams p = makeBsdfParams(c.m, true);
         glm::vec3 wo = viewAt(c.theta, 15);
         cases.push_back({std::string("bsdf_") + c.name,
                          [=](Pcg32& rng, glm::vec3& w) {
-                             BsdfSample s = sampleBsdf(p, wo, glm::vec3(rng.nextFloat(), rng.nextFloat(), rng.nextFloat()));
+                             BsdfSample s = sampleBsdf(
+                                 p, wo,
+                                 glm::vec3(rng.nextFloat(), rng.nextFloat(), rng.nextFloat()));
                              w = s.wi;
                              return s.pdf > 0.0f;
                          },
@@ -120,12 +173,14 @@ TEST_P(SamplingTest, ChiSquareAndNormalisation) {
     const SamplerCase& c = cases[static_cast<size_t>(GetParam())];
     // Sidak correction: the family of all cases keeps an overall false-alarm rate of 0.01.
     double alpha = 1.0 - std::pow(1.0 - 0.01, 1.0 / static_cast<double>(cases.size()));
-    ChiSquareResult r = chiSquareTest(c.sampler, c.pdf, kSamples, kThetaBins,
-                                      hashSeed(static_cast<uint64_t>(GetParam()), 1212), "chi2_" + c.name, alpha);
+    ChiSquareResult r =
+        chiSquareTest(c.sampler, c.pdf, kSamples, kThetaBins,
+                      hashSeed(static_cast<uint64_t>(GetParam()), 1212), "chi2_" + c.name, alpha);
     double successRate = double(r.validSamples) / kSamples;
-    std::printf("%-40s chi2 %10.1f dof %5d p %.4f  integral(pdf) %.5f  success %.5f\n", c.name.c_str(),
-                r.chi2, r.dof, r.pValue, r.pdfIntegral, successRate);
-    EXPECT_GE(r.pValue, alpha) << c.name << ": histogram does not follow the pdf; tables in " << r.dumpPath;
+    std::printf("%-40s chi2 %10.1f dof %5d p %.4f  integral(pdf) %.5f  success %.5f\n",
+                c.name.c_str(), r.chi2, r.dof, r.pValue, r.pdfIntegral, successRate);
+    EXPECT_GE(r.pValue, alpha) << c.name << ": histogram does not follow the pdf; tables in "
+                               << r.dumpPath;
     // The pdf integrates to the probability that the sampler returns a direction (1 for samplers
     // that never fail; less where a reflected direction falls below the horizon). Tolerance: the
     // issue's 1e-3 plus 3 binomial standard errors of the success rate (<= 1.5e-3 at 1e6).
@@ -133,7 +188,8 @@ TEST_P(SamplingTest, ChiSquareAndNormalisation) {
     EXPECT_NEAR(r.pdfIntegral, successRate, 1e-3 + 3.0 * binomialError) << c.name;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllSamplers, SamplingTest, ::testing::Range(0, static_cast<int>(allCases().size())),
+INSTANTIATE_TEST_SUITE_P(AllSamplers, SamplingTest,
+                         ::testing::Range(0, static_cast<int>(allCases().size())),
                          [](const ::testing::TestParamInfo<int>& param) {
                              // gtest names allow [A-Za-z0-9_] only.
                              std::string name = allCases()[static_cast<size_t>(param.param)].name;
@@ -146,18 +202,22 @@ INSTANTIATE_TEST_SUITE_P(AllSamplers, SamplingTest, ::testing::Range(0, static_c
 TEST(Sampling, HalfVectorDensitiesIntegrateToOne) {
     for (float ax : {0.1f, 0.4f, 1.0f}) {
         for (float ay : {0.1f, 0.4f, 1.0f}) {
-            double ndf = integrateSphere([&](glm::vec3 m) { return double(pdfGgxNdfNormal(m, ax, ay)); }, 1024, true);
+            double ndf = integrateSphere(
+                [&](glm::vec3 m) { return double(pdfGgxNdfNormal(m, ax, ay)); }, 1024, true);
             EXPECT_NEAR(ndf, 1.0, 1e-3) << "ndf ax " << ax << " ay " << ay;
             glm::vec3 wo = viewAt(50, 30);
-            double vndf = integrateSphere([&](glm::vec3 m) { return double(pdfGgxVndfNormal(wo, m, ax, ay)); }, 1024, true);
+            double vndf = integrateSphere(
+                [&](glm::vec3 m) { return double(pdfGgxVndfNormal(wo, m, ax, ay)); }, 1024, true);
             EXPECT_NEAR(vndf, 1.0, 1e-3) << "vndf ax " << ax << " ay " << ay;
         }
     }
     for (float alpha : {0.1f, 0.05f}) {
-        double gtr = integrateSphere([&](glm::vec3 m) { return double(pdfGtr1Normal(m, alpha)); }, 2048, true);
+        double gtr = integrateSphere([&](glm::vec3 m) { return double(pdfGtr1Normal(m, alpha)); },
+                                     2048, true);
         EXPECT_NEAR(gtr, 1.0, 1e-3) << "gtr1 alpha " << alpha;
     }
-    double cosine = integrateSphere([](glm::vec3 w) { return double(pdfCosineHemisphere(w)); }, 512, false);
+    double cosine =
+        integrateSphere([](glm::vec3 w) { return double(pdfCosineHemisphere(w)); }, 512, false);
     EXPECT_NEAR(cosine, 1.0, 1e-3);
 }
 

@@ -213,7 +213,8 @@ int main(int argc, char** argv) {
         if (a.mode == "measure") return measure(a);
         if (a.mode == "sensitivity") return sensitivity(a);
         if (a.mode == "lint") return lint(a);
-        throw Error("unknown mode '" + a.mode + "' (check, rebaseline, measure, sensitivity, lint)");
+        throw Error("unknown mode '" + a.mode +
+                    "' (check, rebaseline, measure, sensitivity, lint)");
     } catch (const Error& e) {
         std::fprintf(stderr, "pbr_regression: error: %s\n", e.what());
         return 2;
