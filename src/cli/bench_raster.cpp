@@ -66,7 +66,13 @@ void run(const BenchOptions& o) {
 
     Scene scene = defaultScene();
     Mesh mesh = loadModel(scene.model);
-    Image env = loadEnvironment(scene.environment);
+    // The issue times the precompute on a 1k x 512 map; the shipped maps are 512 x 256, so the
+    // studio map is enlarged 2x by pixel replication (same content, the size that is timed).
+    Image shipped = loadEnvironment(scene.environment);
+    const int scale = std::max(1, 1024 / shipped.width);
+    Image env(shipped.width * scale, shipped.height * scale);
+    for (int y = 0; y < env.height; ++y)
+        for (int x = 0; x < env.width; ++x) env.at(x, y) = shipped.at(x / scale, y / scale);
     std::unique_ptr<gl::Context> context = gl::createHeadlessContext(backend);
     std::printf("context: %s: %s\n", gl::backendName(backend), context->description().c_str());
     Clock::time_point start = Clock::now();
