@@ -60,7 +60,19 @@ Renderer::Renderer(const ibl::LutSettings& lutSettings)
       msTable_(ibl::uploadMsTable()),
       luts_(ibl::computeLutsGpu(lutSettings, msTable_.id())),
       baker_(std::make_unique<ibl::IblBaker>()),
-      emptyVao_(gl::createVertexArray()) {}
+      emptyVao_(gl::createVertexArray()) {
+    // Texture units are fixed per program: bound once here, not in every draw().
+    background_.use();
+    background_.set("uEquirect", static_cast<int>(kEquirect));
+    background_.set("uPrefiltered", static_cast<int>(kPrefiltered));
+    shading_.use();
+    shading_.set("uMsTable", static_cast<int>(kMsTable));
+    shading_.set("uDfgLut", static_cast<int>(kDfg));
+    shading_.set("uCoatLut", static_cast<int>(kCoat));
+    shading_.set("uPrefiltered", static_cast<int>(kPrefiltered));
+    shading_.set("uIrradiance", static_cast<int>(kIrradiance));
+    glUseProgram(0);
+}
 
 Renderer::~Renderer() = default;
 
@@ -121,8 +133,6 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     background_.use();
-    background_.set("uEquirect", static_cast<int>(kEquirect));
-    background_.set("uPrefiltered", static_cast<int>(kPrefiltered));
     background_.set("uBlurLod", std::sqrt(kBlurRoughness) *
                                     static_cast<float>(environment_.prefilterLevels - 1));
     background_.set("uEnvRotation", rotation);
@@ -147,11 +157,6 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     setMaterial(shading_, scene.material);
     shading_.set("uEnvRotation", rotation);
     shading_.set("uPrefilteredMaxLod", static_cast<float>(environment_.prefilterLevels - 1));
-    shading_.set("uMsTable", static_cast<int>(kMsTable));
-    shading_.set("uDfgLut", static_cast<int>(kDfg));
-    shading_.set("uCoatLut", static_cast<int>(kCoat));
-    shading_.set("uPrefiltered", static_cast<int>(kPrefiltered));
-    shading_.set("uIrradiance", static_cast<int>(kIrradiance));
     glBindTextureUnit(kMsTable, msTable_.id());
     glBindTextureUnit(kDfg, luts_.dfg.id());
     glBindTextureUnit(kCoat, luts_.coat.id());
