@@ -54,7 +54,7 @@ struct BsdfParams {
     float eta;
     bool energyCompensation;
     float msRoughness;  // perceptual roughness of the isotropic GGX used for the E tables
-    float msEavg;
+    float msEavgLoss;  // 1 - E_avg of that GGX
     vec3 msFresnel;  // F_ms
 };
 
@@ -107,8 +107,9 @@ FN BsdfParams makeBsdfParams(Material material, bool energyCompensation) {
     p.energyCompensation = energyCompensation;
     // Anisotropic GGX is compensated with the isotropic table at the geometric-mean alpha.
     p.msRoughness = sqrt(sqrt(p.alphaX * p.alphaY));
-    p.msEavg = ggxEavg(p.msRoughness);
-    p.msFresnel = energyCompensation ? multipleScatterFresnel(p.specularF0, p.msEavg) : vec3(0.0f);
+    p.msEavgLoss = ggxEavgLoss(p.msRoughness);
+    p.msFresnel =
+        energyCompensation ? multipleScatterFresnel(p.specularF0, p.msEavgLoss) : vec3(0.0f);
     if (material.model == MATERIAL_MODEL_LAMBERT) {
         p.diffuseColor = baseColor;
         p.sheenColor = vec3(0.0f);
@@ -195,7 +196,7 @@ FN vec3 evalBsdfReflectionVertex(BsdfParams p, BsdfVertex v, vec3 wi) {
     vec3 specular = evalSpecularGGX(wo, wi, m, p.specularF0, p.alphaX, p.alphaY);
     if (p.energyCompensation)
         specular +=
-            p.msFresnel * evalMultipleScatterWithLoss(v.msLossV, NoL, p.msRoughness, p.msEavg);
+            p.msFresnel * evalMultipleScatterWithLoss(v.msLossV, NoL, p.msRoughness, p.msEavgLoss);
     base += p.specularWeight * specular;
     if (p.transmissionWeight > 0.0f)
         base += vec3(p.transmissionWeight * evalDielectric(wo, wi, p.eta, p.alphaX, p.alphaY));

@@ -10,8 +10,12 @@
 // E(mu, roughness) and E_avg(roughness) = 2 integral E(mu) mu dmu come from a table that the host
 // builds from ggxSingleScatterAlbedo (src/core/ms_table.cpp, once, on the CPU) and reads back
 // through the hook it declares before including this file:
-//     vec2 msTableTexel(int ix, int iy);  // x = E(mu_ix, roughness_iy), y = E_avg(roughness_iy)
+//     vec2 msTableTexel(int ix, int iy);  // x = 1 - E(mu_ix, roughness_iy), y = 1 - E_avg
 // The C++ side reads its array; the GPU side a texture holding the very same numbers.
+// The table holds the losses 1 - E rather than E: near the mirror E -> 1 and the lobe is a ratio
+// of two losses of ~1e-6, which interpolating E and subtracting from 1 afterwards left at the
+// mercy of float rounding near 1 (6e-8 absolute, so up to 2% apart between two compilers'
+// contractions: the GPU/CPU parity test's outliers at roughness 0.023).
 #ifndef PBR_SHARED_ENERGY_GLSL
 #define PBR_SHARED_ENERGY_GLSL
 
@@ -59,35 +63,40 @@ FN vec2 msTableLookup(float mu, float perceptualRoughness) {
 }
 
 FN float ggxEss(float mu, float perceptualRoughness) {
-    return msTableLookup(mu, perceptualRoughness).x;
+    return 1.0f - msTableLookup(mu, perceptualRoughness).x;
 }
 
-FN float ggxEavg(float perceptualRoughness) { return msTableLookup(0.5f, perceptualRoughness).y; }
+// 1 - E_avg, kept as a loss for the lobe's denominator (see the table's note above).
+FN float ggxEavgLoss(float perceptualRoughness) {
+    return msTableLookup(0.5f, perceptualRoughness).y;
+}
 
-// F_ms of Kulla & Conty 2017 slide 20, per colour channel.
-FN vec3 multipleScatterFresnel(vec3 f0, float eavg) {
+FN float ggxEavg(float perceptualRoughness) { return 1.0f - ggxEavgLoss(perceptualRoughness); }
+
+// F_ms of Kulla & Conty 2017 slide 20, per colour channel, from eavgLoss = 1 - E_avg.
+FN vec3 multipleScatterFresnel(vec3 f0, float eavgLoss) {
     vec3 favg = F_SchlickAverage(f0);
-    return favg * favg * eavg / (vec3(1.0f) - favg * (1.0f - eavg));
+    return favg * favg * (1.0f - eavgLoss) / (vec3(1.0f) - favg * eavgLoss);
 }
 
 // 1 - E(mu): the energy single scattering loses at mu, floored at 0 (the table is an estimate).
 FN float ggxEnergyLoss(float mu, float perceptualRoughness) {
-    return max(1.0f - ggxEss(mu, perceptualRoughness), 0.0f);
+    return max(msTableLookup(mu, perceptualRoughness).x, 0.0f);
 }
 
 // evalMultipleScatter with the wo side's loss already known (it depends on wo alone, so a path
 // tracer computes it once per vertex rather than once per wi).
 FN float evalMultipleScatterWithLoss(float lossV, float NoL, float perceptualRoughness,
-                                     float eavg) {
+                                     float eavgLoss) {
     float lossL = ggxEnergyLoss(NoL, perceptualRoughness);
     // 1 - E_avg -> 0 only where both losses do too (a mirror); the floor keeps 0 / 0 away.
-    return lossV * lossL / (PI * max(1.0f - eavg, 1e-6f));
+    return lossV * lossL / (PI * max(eavgLoss, 1e-6f));
 }
 
-// The reciprocal multiple-scattering lobe without its colour F_ms.
-FN float evalMultipleScatter(float NoV, float NoL, float perceptualRoughness, float eavg) {
+// The reciprocal multiple-scattering lobe without its colour F_ms (eavgLoss = 1 - E_avg).
+FN float evalMultipleScatter(float NoV, float NoL, float perceptualRoughness, float eavgLoss) {
     return evalMultipleScatterWithLoss(ggxEnergyLoss(NoV, perceptualRoughness), NoL,
-                                       perceptualRoughness, eavg);
+                                       perceptualRoughness, eavgLoss);
 }
 
 #endif  // PBR_SHARED_ENERGY_GLSL

@@ -35,9 +35,10 @@ const char* const kHelp =
     "               R = clearcoat albedo (F0 0.04 included), G = B = 0, A = 1.\n"
     "  energy.exr   32 x 32 Kulla-Conty table of the multiple-scattering term: x = NoV =\n"
     "               (i + 0.5) / 32, y = roughness j / 31 top to bottom; R = E_ss(NoV), G = E_avg.\n"
-    "  specular_m<L>_<F>.exr  the GGX-prefiltered radiance cube, mip L (roughness L / (levels-1),\n"
-    "               face size 128 >> L), face F in px nx py ny pz nz (OpenGL order +X -X +Y -Y\n"
-    "               +Z -Z, texel row 0 = image top, the OpenGL cube-map orientation).\n"
+    "  specular_m<L>_<F>.exr  the GGX-prefiltered radiance cube, mip L (perceptual roughness\n"
+    "               (L / (levels-1))^2, face size 128 >> L), face F in px nx py ny pz nz\n"
+    "               (OpenGL order +X -X +Y -Y +Z -Z, texel row 0 = image top, the OpenGL\n"
+    "               cube-map orientation).\n"
     "  irradiance_<F>.exr  the irradiance cube the renderer uses, E(n) / pi, 16 x 16 faces.\n"
     "  sh.json      9 RGB SH coefficients (bands 0-2, Ramamoorthi & Hanrahan 2001) of E(n) / pi\n"
     "               in world space (+Y up), plus the sizes above.\n"
@@ -82,7 +83,9 @@ void run(const std::string& envName, const std::string& outDir, const std::strin
     const MsTable& table = msTable();
     Image energy(shading::MS_TABLE_SIZE, shading::MS_TABLE_SIZE, glm::vec4(0, 0, 0, 1));
     for (size_t k = 0; k < energy.pixels.size(); ++k)
-        energy.pixels[k] = glm::vec4(table.texels[k].x, table.texels[k].y, 0.0f, 1.0f);
+        // The table keeps losses (1 - E, 1 - E_avg, energy.glsl); the file holds E and E_avg.
+        energy.pixels[k] =
+            glm::vec4(1.0f - table.texels[k].x, 1.0f - table.texels[k].y, 0.0f, 1.0f);
     saveExr(energy, dir / "energy.exr");
 
     for (int level = 0; level < maps.prefilterLevels; ++level)

@@ -12,14 +12,16 @@ MsTable buildMsTable(int samplesPerTexel) {
         float alpha = glm::max(roughness * roughness, GGX_ALPHA_MIN);
         // E_avg = 2 integral_0^1 E(mu) mu dmu by the midpoint rule on the texel centres, the same
         // points the lookup interpolates between.
-        float eavg = 0.0f;
+        // Both stored as losses (energy.glsl): 1 - e is exact in float for e in [0.5, 1]
+        // (Sterbenz), and 1 - E_avg = 2 integral (1 - E) mu dmu since 2 integral mu dmu = 1.
+        float eavgLoss = 0.0f;
         for (int ix = 0; ix < n; ++ix) {
             float mu = msTableMu(ix);
-            float e = ggxSingleScatterAlbedo(mu, alpha, samplesPerTexel);
-            table.texels[static_cast<size_t>(iy * n + ix)].x = e;
-            eavg += 2.0f * e * mu / static_cast<float>(n);
+            float loss = 1.0f - ggxSingleScatterAlbedo(mu, alpha, samplesPerTexel);
+            table.texels[static_cast<size_t>(iy * n + ix)].x = loss;
+            eavgLoss += 2.0f * loss * mu / static_cast<float>(n);
         }
-        for (int ix = 0; ix < n; ++ix) table.texels[static_cast<size_t>(iy * n + ix)].y = eavg;
+        for (int ix = 0; ix < n; ++ix) table.texels[static_cast<size_t>(iy * n + ix)].y = eavgLoss;
     }
     return table;
 }

@@ -12,7 +12,8 @@ namespace pbr {
 // count costs nothing at run time; tests/bsdf/energy_test.cpp measures its convergence.
 constexpr int kMsTableSamples = 16384;
 
-// Row-major MS_TABLE_SIZE^2 texels: .x = E(mu_i, roughness_j), .y = E_avg(roughness_j).
+// Row-major MS_TABLE_SIZE^2 texels: .x = 1 - E(mu_i, roughness_j), .y = 1 - E_avg(roughness_j)
+// (losses, for their precision near the mirror: energy.glsl).
 struct MsTable {
     std::vector<glm::vec2> texels;
 };

@@ -226,16 +226,10 @@ TEST(Parity, SharedSourcesAgreeOnGpuAndCpu) {
                 names[t][c], worstPlain, worst, outliers, worstK,
                 static_cast<double>(cpu.target[t][worstK][c]),
                 static_cast<double>(gpu.target[t][worstK][c]));
-            if (t == 0) {
-                // OPEN (issue 3 report): 89 of 65536 BSDF values (0.14%) exceed the bound, worst
-                // 2.2% (input 24753: metallic 1, roughness 0.023, clearcoat 0.12 at gloss 0.04,
-                // wi.z = 0.0073). Not explained by input conditioning or D_GGX's cancellation
-                // (both in the bound); until it is found, at most 0.2% may exceed, and all of
-                // them are printed with PARITY_DUMP=1.
-                EXPECT_LE(outliers, cpu.target[t].size() / 500) << names[t][c];
-            } else {
-                EXPECT_LE(worst, 1.0) << names[t][c];
-            }
+            // Every output, the BSDF included, within its bound (measured worst ratio 0.95, on
+            // bsdf.g). The BSDF had 89 outliers (worst 2.2%, near-mirror metal under a grazing
+            // light) while the Kulla-Conty table held E rather than 1 - E: energy.glsl says why.
+            EXPECT_LE(worst, 1.0) << names[t][c];
             if (std::getenv("PARITY_DUMP") && worst > 1.0 && t == 0)
                 for (int i = 0; i < 6; ++i)
                     std::printf("  input[%d] = %.9g %.9g %.9g %.9g\n", i,
