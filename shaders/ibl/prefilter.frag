@@ -8,6 +8,7 @@
 #include "../shared/microfacet.glsl"
 #include "../shared/warp.glsl"
 #include "cube_face.glsl"
+#include "texel_table.glsl"
 
 uniform samplerCube uEnvCube;
 uniform int uFace;
@@ -16,12 +17,11 @@ uniform float uSourceSize;      // uEnvCube's base face size
 uniform float uSourceMaxLod;    // uEnvCube's last mip
 uniform float uPerceptualRoughness;
 uniform int uGridSize;
-uniform int uTailSourceSize;  // > 0: add the lobe's tail outside the window from this mip
-// > 0: integrate exactly over every texel of mip uExactSourceLevel (face size uExactSourceSize)
-// instead of sampling: rough lobes are wide enough for a low mip, and the sum cannot miss or
-// over-blur a small bright light (Monte Carlo with FIS was 40% off on a studio map's dark side).
-uniform int uExactSourceSize;
-uniform int uExactSourceLevel;
+uniform int uTail;  // 1: add the lobe's tail outside the window from the texel table
+// 1: integrate exactly over every texel of the texel table's mip (texel_table.glsl) instead of
+// sampling: rough lobes are wide enough for a low mip, and the sum cannot miss or over-blur a
+// small bright light (Monte Carlo with FIS was 40% off on a studio map's dark side).
+uniform int uExact;
 
 out vec4 fragColor;
 
@@ -33,23 +33,19 @@ void main() {
         return;
     }
     float alpha = max(uPerceptualRoughness * uPerceptualRoughness, GGX_ALPHA_MIN);
-    if (uExactSourceSize > 0) {
+    if (uExact != 0) {
         // The same weights as the sampled estimate: D(h) NoL per solid angle (V = N).
         vec3 total = vec3(0.0f);
         float totalWeight = 0.0f;
-        float lod = float(uExactSourceLevel);
-        for (int face = 0; face < 6; ++face) {
-            for (int j = 0; j < uExactSourceSize; ++j) {
-                for (int i = 0; i < uExactSourceSize; ++i) {
-                    vec2 st = (vec2(float(i), float(j)) + 0.5f) / float(uExactSourceSize);
-                    vec3 L = cubeFaceDirection(face, st);
-                    float NoL = dot(N, L);
-                    if (NoL <= 0.0f) continue;
-                    float NoH = dot(N, normalize(N + L));
-                    float w = D_GGX(NoH, alpha) * NoL * texelSolidAngle(i, j, uExactSourceSize);
-                    total += textureLod(uEnvCube, L, lod).rgb * w;
-                    totalWeight += w;
-                }
+        for (int y = 0; y < 6 * uTableSize; ++y) {
+            for (int x = 0; x < uTableSize; ++x) {
+                vec4 texel = texelFetch(uTexelDirections, ivec2(x, y), 0);
+                float NoL = dot(N, texel.xyz);
+                if (NoL <= 0.0f) continue;
+                float NoH = dot(N, normalize(N + texel.xyz));
+                float w = D_GGX(NoH, alpha) * NoL * texel.w;
+                total += texelFetch(uTexelRadiance, ivec2(x, y), 0).rgb * w;
+                totalWeight += w;
             }
         }
         fragColor = vec4(total / max(totalWeight, 1e-30f), 1.0f);
@@ -85,22 +81,19 @@ void main() {
     // The GGX tail outside the window (1.5% of the NDF's mass, but it reaches lights far
     // brighter than the surroundings): summed over every texel of the coarse mip, as the exact
     // path does, skipping the window's texels.
-    if (uTailSourceSize > 0) {
-        float tailLod = float(uExactSourceLevel);
-        for (int face = 0; face < 6; ++face) {
-            for (int j = 0; j < uTailSourceSize; ++j) {
-                for (int i = 0; i < uTailSourceSize; ++i) {
-                    vec2 st = (vec2(float(i), float(j)) + 0.5f) / float(uTailSourceSize);
-                    vec3 L = cubeFaceDirection(face, st);
-                    float NoL = dot(N, L);
-                    if (NoL <= 0.0f) continue;
-                    vec2 plane = vec2(dot(L, T), dot(L, B)) / NoL;
-                    if (max(abs(plane.x), abs(plane.y)) <= halfWidth) continue;
-                    float NoH = dot(N, normalize(N + L));
-                    float w = D_GGX(NoH, alpha) * NoL * texelSolidAngle(i, j, uTailSourceSize);
-                    sum += textureLod(uEnvCube, L, tailLod).rgb * w;
-                    weight += w;
-                }
+    if (uTail != 0) {
+        for (int y = 0; y < 6 * uTableSize; ++y) {
+            for (int x = 0; x < uTableSize; ++x) {
+                vec4 texel = texelFetch(uTexelDirections, ivec2(x, y), 0);
+                vec3 L = texel.xyz;
+                float NoL = dot(N, L);
+                if (NoL <= 0.0f) continue;
+                vec2 plane = vec2(dot(L, T), dot(L, B)) / NoL;
+                if (max(abs(plane.x), abs(plane.y)) <= halfWidth) continue;
+                float NoH = dot(N, normalize(N + L));
+                float w = D_GGX(NoH, alpha) * NoL * texel.w;
+                sum += texelFetch(uTexelRadiance, ivec2(x, y), 0).rgb * w;
+                weight += w;
             }
         }
     }

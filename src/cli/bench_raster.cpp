@@ -8,11 +8,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "cli/bench.h"
 #include "core/error.h"
 #include "core/scene.h"
+#include "ibl/environment_maps.h"
+#include "ibl/luts.h"
+#include "ibl/ms_texture.h"
 #include "image/environment.h"
 #include "raster/renderer.h"
 
@@ -36,14 +41,28 @@ struct BenchOptions {
     std::string backend = "osmesa";
     int runs = 5;
     int frames = 20;
+    bool stagesOnly = false;  // --stages: only the IBL stage table (no cold start, no frames)
 };
 
-double coldStartMs(const BenchOptions& o, std::vector<double>& all) {
+// The 1-minute load average: the figures below are wall times on a shared machine.
+std::string loadLine() {
+    std::ifstream in("/proc/loadavg");
+    std::string a, b, c;
+    in >> a >> b >> c;
+    return "load average (1, 5, 15 min): " + a + " " + b + " " + c;
+}
+
+std::string renderCommand(const BenchOptions& o, const std::filesystem::path& out,
+                          const std::string& extra) {
     std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
+    return "'" + self.string() + "' render --size 512x512 --backend " + o.backend + " --out '" +
+           out.string() + "'" + extra;
+}
+
+double coldStartMs(const BenchOptions& o, std::vector<double>& all) {
     std::filesystem::path out = std::filesystem::temp_directory_path() /
                                 ("pbrview_bench_" + std::to_string(getpid()) + ".png");
-    std::string command = "'" + self.string() + "' render --size 512x512 --backend " + o.backend +
-                          " --out '" + out.string() + "' > /dev/null 2>&1";
+    std::string command = renderCommand(o, out, " > /dev/null 2>&1");
     for (int i = 0; i < o.runs; ++i) {
         std::filesystem::remove(out);
         Clock::time_point start = Clock::now();
@@ -57,12 +76,77 @@ double coldStartMs(const BenchOptions& o, std::vector<double>& all) {
     return median(all);
 }
 
+// One more cold start with --stage-times: its steps (load, context, renderer, ibl, frame, save)
+// and the rest of the process (start-up before main, library loading, exit).
+std::string coldStartStages(const BenchOptions& o) {
+    std::filesystem::path dir = std::filesystem::temp_directory_path();
+    std::string tag = std::to_string(getpid());
+    std::filesystem::path out = dir / ("pbrview_bench_" + tag + ".png");
+    std::filesystem::path log = dir / ("pbrview_bench_" + tag + ".txt");
+    std::string command =
+        renderCommand(o, out, " --stage-times > /dev/null 2> '" + log.string() + "'");
+    Clock::time_point start = Clock::now();
+    int rc = std::system(command.c_str());
+    double total = msSince(start);
+    std::ifstream in(log);
+    std::string line;
+    std::getline(in, line);
+    std::filesystem::remove(out);
+    std::filesystem::remove(log);
+    if (rc != 0) throw Error("bench raster: `" + command + "` failed", 1);
+    double inside = 0.0;
+    for (size_t at = line.find('='); at != std::string::npos; at = line.find('=', at + 1))
+        inside += std::atof(line.c_str() + at + 1);
+    char tail[96];
+    std::snprintf(tail, sizeof tail, " (total %.0f, outside main's steps %.0f)", total,
+                  total - inside);
+    return line + tail;
+}
+
+struct BakeStages {
+    std::vector<double> upload, cube, irradiance, total;
+    std::vector<std::vector<double>> levels;
+    void add(const ibl::BakeTimings& t, double totalMs) {
+        upload.push_back(t.uploadMs);
+        cube.push_back(t.cubeMs);
+        irradiance.push_back(t.irradianceMs);
+        total.push_back(totalMs);
+        levels.resize(t.prefilterMs.size());
+        for (size_t i = 0; i < t.prefilterMs.size(); ++i) levels[i].push_back(t.prefilterMs[i]);
+    }
+};
+
+void printStages(const BakeStages& stages, const Image& env, double contextMs, double bakerMs,
+                 double firstBakeMs, double gpuLutMs) {
+    std::printf("\n| IBL stage (%dx%d map, each finished by glFinish) | median ms |\n|---|---|\n",
+                env.width, env.height);
+    std::printf("| equirect upload + mips | %.1f |\n", median(stages.upload));
+    std::printf("| equirect -> cube %d^2 + mips | %.1f |\n", ibl::IblSettings{}.cubeSize,
+                median(stages.cube));
+    for (size_t i = 0; i < stages.levels.size(); ++i)
+        std::printf("| prefilter level %zu (roughness %.2f, %d^2) | %.1f |\n", i,
+                    static_cast<double>(ibl::prefilterLevelRoughness(
+                        static_cast<int>(i), static_cast<int>(stages.levels.size()))),
+                    ibl::IblSettings{}.prefilterSize >> i, median(stages.levels[i]));
+    std::printf("| irradiance %d^2 | %.1f |\n", ibl::IblSettings{}.irradianceSize,
+                median(stages.irradiance));
+    std::printf("| whole bake (stages finished one by one) | %.1f |\n", median(stages.total));
+    std::printf("\n| start-up piece (once) | ms |\n|---|---|\n");
+    std::printf("| headless context | %.0f |\n", contextMs);
+    std::printf("| IBL programs: GLSL compile + link (IblBaker) | %.0f |\n", bakerMs);
+    std::printf("| IBL programs: LLVM code at first draw (first bake - median bake) | %.0f |\n",
+                firstBakeMs - median(stages.total));
+    std::printf("| DFG/sheen/coat LUTs on the GPU (program + pass) | %.0f |\n", gpuLutMs);
+}
+
 void run(const BenchOptions& o) {
     gl::Backend backend = gl::parseBackend(o.backend);
-    std::printf("pbrview bench raster\n%s\n", benchMachineLine().c_str());
+    std::printf("pbrview bench raster\n%s\n%s (start)\n", benchMachineLine().c_str(),
+                loadLine().c_str());
 
     std::vector<double> cold;
-    double coldMedian = coldStartMs(o, cold);
+    double coldMedian = o.stagesOnly ? 0.0 : coldStartMs(o, cold);
+    std::string coldStages = o.stagesOnly ? std::string() : coldStartStages(o);
 
     Scene scene = defaultScene();
     Mesh mesh = loadModel(scene.model);
@@ -73,9 +157,38 @@ void run(const BenchOptions& o) {
     Image env(shipped.width * scale, shipped.height * scale);
     for (int y = 0; y < env.height; ++y)
         for (int x = 0; x < env.width; ++x) env.at(x, y) = shipped.at(x / scale, y / scale);
-    std::unique_ptr<gl::Context> context = gl::createHeadlessContext(backend);
-    std::printf("context: %s: %s\n", gl::backendName(backend), context->description().c_str());
     Clock::time_point start = Clock::now();
+    std::unique_ptr<gl::Context> context = gl::createHeadlessContext(backend);
+    double contextMs = msSince(start);
+    std::printf("context: %s: %s\n", gl::backendName(backend), context->description().c_str());
+
+    // The precompute's pieces, each finished before the next starts. llvmpipe compiles a
+    // program's LLVM code at its first draw, so the first bake holds that compilation.
+    start = Clock::now();
+    ibl::IblBaker baker;
+    double bakerMs = msSince(start);
+    start = Clock::now();
+    gl::Texture ms = ibl::uploadMsTable();
+    ibl::GpuLuts gpuLuts = ibl::computeLutsGpu({}, ms.id());
+    glFinish();
+    double gpuLutMs = msSince(start);
+    ibl::BakeTimings timings;
+    start = Clock::now();
+    baker.bake(env, {}, &timings);
+    double firstBakeMs = msSince(start);
+    BakeStages stages;
+    for (int i = 0; i < o.runs; ++i) {
+        start = Clock::now();
+        ibl::EnvironmentMaps maps = baker.bake(env, {}, &timings);
+        stages.add(timings, msSince(start));
+    }
+    if (o.stagesOnly) {
+        printStages(stages, env, contextMs, bakerMs, firstBakeMs, gpuLutMs);
+        std::printf("%s (end)\n", loadLine().c_str());
+        return;
+    }
+
+    start = Clock::now();
     raster::Renderer renderer;
     glFinish();
     double constructMs = msSince(start);
@@ -87,7 +200,6 @@ void run(const BenchOptions& o) {
         bake.push_back(msSince(start));
     }
     renderer.setModel(mesh);
-
     // The GUI's frame: a 1280x720 multisampled half-float target (4x, as render() uses).
     const int width = 1280, height = 720;
     gl::Renderbuffer color = gl::createRenderbuffer(), depth = gl::createRenderbuffer();
@@ -125,6 +237,10 @@ void run(const BenchOptions& o) {
                 constructMs);
     std::printf("| frame: draw() at %dx%d, 4x MSAA, sphere | %.1f ms | <= 33 ms | %d |\n", width,
                 height, median(frames), o.frames);
+
+    std::printf("\ncold start, one run with --stage-times (ms):%s\n", coldStages.c_str());
+    printStages(stages, env, contextMs, bakerMs, firstBakeMs, gpuLutMs);
+    std::printf("%s (end)\n", loadLine().c_str());
 }
 
 void setup(CLI::App& bench) {
@@ -138,6 +254,8 @@ void setup(CLI::App& bench) {
         ->check(CLI::Range(1, 100));
     cmd->add_option("--frames", options->frames, "frames to time (default 20)")
         ->check(CLI::Range(1, 10000));
+    cmd->add_flag("--stages", options->stagesOnly,
+                  "only the IBL precompute's per-stage table (no cold start, no frames)");
     cmd->callback([options] { run(*options); });
 }
 

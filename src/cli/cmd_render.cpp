@@ -1,13 +1,16 @@
 // `pbrview render`: one headless rasterizer frame (split-sum IBL) to PNG or EXR, through OSMesa
 // or EGL. The scene comes from the defaults (sphere, red_plastic, studio), then --scene FILE.json,
 // then the individual flags, so a flag always wins over the file.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "cli/command.h"
 #include "cli/scene_options.h"
 #include "core/error.h"
 #include "core/scene.h"
+#include "image/environment.h"
 #include "image/image_io.h"
 #include "raster/renderer.h"
 
@@ -19,6 +22,27 @@ struct RenderOptions {
     SceneOptions scene;
     std::string backend = "osmesa", out;
     int supersample = 1;
+    bool stageTimes = false;
+};
+
+// Wall milliseconds of the steps of one render, printed by --stage-times (bench raster reads
+// them to break its cold-start figure down).
+class StageTimes {
+  public:
+    void lap(const char* name) {
+        Clock::time_point now = Clock::now();
+        char entry[64];
+        std::snprintf(entry, sizeof entry, " %s=%.1f", name,
+                      std::chrono::duration<double, std::milli>(now - last_).count());
+        text_ += entry;
+        last_ = now;
+    }
+    const std::string& text() const { return text_; }
+
+  private:
+    using Clock = std::chrono::steady_clock;
+    Clock::time_point last_ = Clock::now();
+    std::string text_;
 };
 
 void run(const RenderOptions& o) {
@@ -31,8 +55,26 @@ void run(const RenderOptions& o) {
     Scene scene = o.scene.build();
     raster::RenderSettings settings;
     settings.supersample = o.supersample;
-    Image image = raster::renderRaster(scene, backend, settings);
+    // raster::renderRaster's steps, one by one so that --stage-times can time them.
+    StageTimes times;
+    Mesh mesh = loadModel(scene.model);
+    Image environment = loadEnvironment(scene.environment);
+    times.lap("load");
+    std::unique_ptr<gl::Context> context = gl::createHeadlessContext(backend);
+    times.lap("context");
+    raster::Renderer renderer;
+    // Finishing each step costs llvmpipe the overlap of consecutive passes: only when timed.
+    if (o.stageTimes) glFinish();
+    times.lap("renderer");
+    renderer.setEnvironment(environment);
+    if (o.stageTimes) glFinish();
+    times.lap("ibl");
+    renderer.setModel(mesh);
+    Image image = renderer.render(scene, settings);
+    times.lap("frame");
     saveRender(image, out, scene.view);
+    times.lap("save");
+    if (o.stageTimes) std::fprintf(stderr, "stage ms:%s\n", times.text().c_str());
 }
 
 void setup(CLI::App& app) {
@@ -51,6 +93,8 @@ void setup(CLI::App& app) {
     cmd->add_option("--supersample", options->supersample,
                     "render at N x the size and box-filter down (1..4, default 1; 4x MSAA always)")
         ->check(CLI::Range(1, 4));
+    cmd->add_flag("--stage-times", options->stageTimes,
+                  "print the wall milliseconds of each step to stderr (bench raster uses it)");
     cmd->add_option("--out", options->out, "output FILE.png or FILE.exr (written atomically)")
         ->required();
     cmd->callback([options] { run(*options); });

@@ -1,6 +1,7 @@
 #include "ibl/environment_maps.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/error.h"
@@ -40,6 +41,81 @@ void drawFaces(GLuint fbo, GLuint cube, int level, int size, const gl::Program& 
     }
 }
 
+// One cube mip as texel_table.frag's two n x 6n tables (RGBA32F: the directions need the
+// precision, and the radiance is an exact copy of the half-float texels).
+struct TexelTable {
+    gl::Texture directions, radiance;
+    int size = 0;
+};
+
+gl::Texture tableTexture(int width, int height) {
+    gl::Texture texture = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(texture.id(), 1, GL_RGBA32F, width, height);
+    glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    return texture;
+}
+
+TexelTable makeTexelTable(const gl::Program& program, GLuint cube, int level, int size) {
+    TexelTable table;
+    table.size = size;
+    table.directions = tableTexture(size, 6 * size);
+    table.radiance = tableTexture(size, 6 * size);
+    gl::Framebuffer fbo = gl::createFramebuffer();
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, table.directions.id(), 0);
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT1, table.radiance.id(), 0);
+    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glNamedFramebufferDrawBuffers(fbo.id(), 2, buffers);
+    GLint previous = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+    gl::checkFramebuffer("an environment texel table");
+    glViewport(0, 0, size, 6 * size);
+    program.use();
+    program.set("uEnvCube", 0);
+    program.set("uSourceLevel", level);
+    program.set("uSourceSize", size);
+    glBindTextureUnit(0, cube);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    return table;
+}
+
+// Binds `table` for a program that includes texel_table.glsl (units 1 and 2).
+void useTexelTable(const gl::Program& program, const TexelTable& table) {
+    program.set("uTexelDirections", 1);
+    program.set("uTexelRadiance", 2);
+    program.set("uTableSize", table.size);
+    glBindTextureUnit(1, table.directions.id());
+    glBindTextureUnit(2, table.radiance.id());
+}
+
+// The mip of a cube of face `cubeSize` whose face is `size` (or the base level of a smaller cube).
+int mipOfSize(int cubeSize, int size) {
+    int level = 0;
+    while ((cubeSize >> level) > size) ++level;
+    return level;
+}
+
+// Ends a pass for BakeTimings: waits for the GPU and returns the milliseconds since `start`.
+class PassClock {
+  public:
+    explicit PassClock(bool enabled) : enabled_(enabled), start_(Clock::now()) {}
+    double lap() {
+        if (!enabled_) return 0.0;
+        glFinish();
+        Clock::time_point now = Clock::now();
+        double ms = std::chrono::duration<double, std::milli>(now - start_).count();
+        start_ = now;
+        return ms;
+    }
+
+  private:
+    using Clock = std::chrono::steady_clock;
+    bool enabled_;
+    Clock::time_point start_;
+};
+
 }  // namespace
 
 float prefilterLevelRoughness(int level, int levels) {
@@ -53,10 +129,13 @@ IblBaker::IblBaker()
                {GL_FRAGMENT_SHADER, "ibl/equirect_to_cube.frag"}}),
       prefilter_(
           {{GL_VERTEX_SHADER, "ibl/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "ibl/prefilter.frag"}}),
-      irradiance_({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
-                   {GL_FRAGMENT_SHADER, "ibl/irradiance.frag"}}) {}
+      irradiance_(
+          {{GL_VERTEX_SHADER, "ibl/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "ibl/irradiance.frag"}}),
+      texelTable_({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
+                   {GL_FRAGMENT_SHADER, "ibl/texel_table.frag"}}) {}
 
-EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& settings) const {
+EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& settings,
+                               BakeTimings* timings) const {
     if (equirect.width < 2 || equirect.height < 1 ||
         equirect.pixels.size() != static_cast<size_t>(equirect.width) * equirect.height)
         throw Error("environment image is empty or malformed");
@@ -67,6 +146,10 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     maps.prefilterSize = settings.prefilterSize;
     maps.prefilterLevels = std::min(settings.prefilterLevels, mipCount(settings.prefilterSize));
     maps.irradianceSize = settings.irradianceSize;
+    BakeTimings unused;
+    BakeTimings& times = timings ? *timings : unused;
+    times.prefilterMs.clear();
+    PassClock clock(timings != nullptr);
 
     // Equirect: image row 0 (the top, v = 0 at +Y) is texture row 0, so texture t = v.
     int equirectLevels = mipCount(std::max(equirect.width, equirect.height));
@@ -80,6 +163,8 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     glTextureParameteri(maps.equirect.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(maps.equirect.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTextureParameteri(maps.equirect.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+    times.uploadMs = clock.lap();
 
     gl::Framebuffer fbo = gl::createFramebuffer();
     gl::VertexArray vao = gl::createVertexArray();
@@ -103,41 +188,41 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     glGenerateTextureMipmap(maps.cube.id());
     glTextureParameteri(maps.cube.id(), GL_TEXTURE_CUBE_MAP_SEAMLESS, GL_TRUE);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    times.cubeMs = clock.lap();
 
-    // 2. Prefiltered specular mips: level i at prefilterLevelRoughness(i).
+    // 2. Prefiltered specular mips: level i at prefilterLevelRoughness(i). The exact sums and
+    // the tails run over the table of the irradianceSourceSize mip.
+    int exactLevel = mipOfSize(settings.cubeSize, settings.irradianceSourceSize);
+    TexelTable exactTable = makeTexelTable(texelTable_, maps.cube.id(), exactLevel,
+                                           std::max(1, settings.cubeSize >> exactLevel));
     maps.prefiltered = cubeTexture(settings.prefilterSize, maps.prefilterLevels);
     prefilter_.use();
     prefilter_.set("uEnvCube", 0);
     glBindTextureUnit(0, maps.cube.id());
+    useTexelTable(prefilter_, exactTable);
     prefilter_.set("uSourceSize", static_cast<float>(settings.cubeSize));
     prefilter_.set("uSourceMaxLod", static_cast<float>(cubeLevels - 1));
+    prefilter_.set("uGridSize", settings.prefilterGridSize);
     for (int level = 0; level < maps.prefilterLevels; ++level) {
         float roughness = prefilterLevelRoughness(level, maps.prefilterLevels);
         prefilter_.set("uPerceptualRoughness", roughness);
-        // Lobes at least as wide as roughness prefilterExactRoughness are summed over a 32^2 mip.
         bool exact = roughness >= settings.prefilterExactRoughness;
-        int sourceLevel = 0;
-        while ((settings.cubeSize >> sourceLevel) > settings.irradianceSourceSize) ++sourceLevel;
-        prefilter_.set("uExactSourceSize",
-                       exact ? std::max(1, settings.cubeSize >> sourceLevel) : 0);
-        prefilter_.set("uExactSourceLevel", sourceLevel);
-        prefilter_.set("uGridSize", settings.prefilterGridSize);
-        bool tail = !exact && roughness >= settings.prefilterTailRoughness;
-        prefilter_.set("uTailSourceSize", tail ? std::max(1, settings.cubeSize >> sourceLevel) : 0);
+        prefilter_.set("uExact", exact ? 1 : 0);
+        prefilter_.set("uTail", !exact && roughness >= settings.prefilterTailRoughness ? 1 : 0);
         drawFaces(fbo.id(), maps.prefiltered.id(), level,
                   std::max(1, settings.prefilterSize >> level), prefilter_);
+        times.prefilterMs.push_back(clock.lap());
     }
 
     // 3. Irradiance / pi.
     maps.irradiance = cubeTexture(settings.irradianceSize, 1);
+    int irradianceLevel = mipOfSize(settings.cubeSize, settings.irradianceSourceSize);
+    TexelTable irradianceTable = makeTexelTable(texelTable_, maps.cube.id(), irradianceLevel,
+                                                std::max(1, settings.cubeSize >> irradianceLevel));
     irradiance_.use();
-    irradiance_.set("uEnvCube", 0);
-    // The mip whose face is irradianceSourceSize (or the base level of a smaller cube).
-    int sourceLevel = 0;
-    while ((settings.cubeSize >> sourceLevel) > settings.irradianceSourceSize) ++sourceLevel;
-    irradiance_.set("uSourceLevel", sourceLevel);
-    irradiance_.set("uSourceSize", std::max(1, settings.cubeSize >> sourceLevel));
+    useTexelTable(irradiance_, irradianceTable);
     drawFaces(fbo.id(), maps.irradiance.id(), 0, settings.irradianceSize, irradiance_);
+    times.irradianceMs = clock.lap();
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glBindVertexArray(0);

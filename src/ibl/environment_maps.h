@@ -3,6 +3,8 @@
 // cube mip chain (prefilter.frag) and the diffuse irradiance cube (irradiance.frag).
 #pragma once
 
+#include <vector>
+
 #include "gl/gl_objects.h"
 #include "gl/program.h"
 #include "image/image.h"
@@ -41,14 +43,24 @@ struct EnvironmentMaps {
     int cubeSize = 0, prefilterSize = 0, prefilterLevels = 0, irradianceSize = 0;
 };
 
+// Wall time of each pass of one bake, each ended by glFinish (only when asked for: the finishes
+// keep llvmpipe from overlapping passes). `pbrview bench raster` prints them.
+struct BakeTimings {
+    double uploadMs = 0.0;            // equirect upload and its mips
+    double cubeMs = 0.0;              // equirect -> cube and its mips
+    std::vector<double> prefilterMs;  // per prefiltered level
+    double irradianceMs = 0.0;
+};
+
 // Holds the compiled precompute programs, so that a second environment costs only the passes.
 class IblBaker {
   public:
     IblBaker();  // needs a current context
-    EnvironmentMaps bake(const Image& equirect, const IblSettings& settings = {}) const;
+    EnvironmentMaps bake(const Image& equirect, const IblSettings& settings = {},
+                         BakeTimings* timings = nullptr) const;
 
   private:
-    gl::Program toCube_, prefilter_, irradiance_;
+    gl::Program toCube_, prefilter_, irradiance_, texelTable_;
 };
 
 }  // namespace pbr::ibl
