@@ -38,7 +38,9 @@ void main() {
         vec3 total = vec3(0.0f);
         float totalWeight = 0.0f;
         for (int y = 0; y < 6 * uTableSize; ++y) {
-            for (int x = 0; x < uTableSize; ++x) {
+            for (int x0 = 0; x0 < uTableSize; x0 += TEXEL_RUN) {
+              int x1 = texelRunEnd(N, x0, y);
+              for (int x = x0; x < x1; ++x) {
                 vec4 texel = texelFetch(uTexelDirections, ivec2(x, y), 0);
                 float NoL = dot(N, texel.xyz);
                 if (NoL <= 0.0f) continue;
@@ -46,6 +48,7 @@ void main() {
                 float w = D_GGX(NoH, alpha) * NoL * texel.w;
                 total += texelFetch(uTexelRadiance, ivec2(x, y), 0).rgb * w;
                 totalWeight += w;
+              }
             }
         }
         fragColor = vec4(total / max(totalWeight, 1e-30f), 1.0f);
@@ -83,7 +86,9 @@ void main() {
     // path does, skipping the window's texels.
     if (uTail != 0) {
         for (int y = 0; y < 6 * uTableSize; ++y) {
-            for (int x = 0; x < uTableSize; ++x) {
+            for (int x0 = 0; x0 < uTableSize; x0 += TEXEL_RUN) {
+              int x1 = texelRunEnd(N, x0, y);
+              for (int x = x0; x < x1; ++x) {
                 vec4 texel = texelFetch(uTexelDirections, ivec2(x, y), 0);
                 vec3 L = texel.xyz;
                 float NoL = dot(N, L);
@@ -94,6 +99,7 @@ void main() {
                 float w = D_GGX(NoH, alpha) * NoL * texel.w;
                 sum += texelFetch(uTexelRadiance, ivec2(x, y), 0).rgb * w;
                 weight += w;
+              }
             }
         }
     }

@@ -104,33 +104,51 @@ std::string coldStartStages(const BenchOptions& o) {
 }
 
 struct BakeStages {
-    std::vector<double> upload, cube, irradiance, total;
+    std::vector<double> upload, cube, irradiance, total, cpuTotal;
     std::vector<std::vector<double>> levels;
+    // Wall and CPU medians side by side.
+    std::vector<double> uploadCpu, cubeCpu, irradianceCpu;
+    std::vector<std::vector<double>> levelsCpu;
     void add(const ibl::BakeTimings& t, double totalMs) {
-        upload.push_back(t.uploadMs);
-        cube.push_back(t.cubeMs);
-        irradiance.push_back(t.irradianceMs);
+        upload.push_back(t.upload.wallMs);
+        cube.push_back(t.cube.wallMs);
+        irradiance.push_back(t.irradiance.wallMs);
+        uploadCpu.push_back(t.upload.cpuMs);
+        cubeCpu.push_back(t.cube.cpuMs);
+        irradianceCpu.push_back(t.irradiance.cpuMs);
         total.push_back(totalMs);
-        levels.resize(t.prefilterMs.size());
-        for (size_t i = 0; i < t.prefilterMs.size(); ++i) levels[i].push_back(t.prefilterMs[i]);
+        double cpu = t.upload.cpuMs + t.cube.cpuMs + t.irradiance.cpuMs;
+        levels.resize(t.prefilter.size());
+        levelsCpu.resize(t.prefilter.size());
+        for (size_t i = 0; i < t.prefilter.size(); ++i) {
+            levels[i].push_back(t.prefilter[i].wallMs);
+            levelsCpu[i].push_back(t.prefilter[i].cpuMs);
+            cpu += t.prefilter[i].cpuMs;
+        }
+        cpuTotal.push_back(cpu);
     }
 };
 
 void printStages(const BakeStages& stages, const Image& env, double contextMs, double bakerMs,
                  double firstBakeMs, double gpuLutMs) {
-    std::printf("\n| IBL stage (%dx%d map, each finished by glFinish) | median ms |\n|---|---|\n",
-                env.width, env.height);
-    std::printf("| equirect upload + mips | %.1f |\n", median(stages.upload));
-    std::printf("| equirect -> cube %d^2 + mips | %.1f |\n", ibl::IblSettings{}.cubeSize,
-                median(stages.cube));
+    std::printf(
+        "\n| IBL stage (%dx%d map, each finished by glFinish) | median wall ms | median CPU ms "
+        "(all threads) |\n|---|---|---|\n",
+        env.width, env.height);
+    std::printf("| equirect upload + mips | %.1f | %.1f |\n", median(stages.upload),
+                median(stages.uploadCpu));
+    std::printf("| equirect -> cube %d^2 + mips | %.1f | %.1f |\n", ibl::IblSettings{}.cubeSize,
+                median(stages.cube), median(stages.cubeCpu));
     for (size_t i = 0; i < stages.levels.size(); ++i)
-        std::printf("| prefilter level %zu (roughness %.2f, %d^2) | %.1f |\n", i,
+        std::printf("| prefilter level %zu (roughness %.2f, %d^2) | %.1f | %.1f |\n", i,
                     static_cast<double>(ibl::prefilterLevelRoughness(
                         static_cast<int>(i), static_cast<int>(stages.levels.size()))),
-                    ibl::IblSettings{}.prefilterSize >> i, median(stages.levels[i]));
-    std::printf("| irradiance %d^2 | %.1f |\n", ibl::IblSettings{}.irradianceSize,
-                median(stages.irradiance));
-    std::printf("| whole bake (stages finished one by one) | %.1f |\n", median(stages.total));
+                    ibl::IblSettings{}.prefilterSize >> i, median(stages.levels[i]),
+                    median(stages.levelsCpu[i]));
+    std::printf("| irradiance %d^2 | %.1f | %.1f |\n", ibl::IblSettings{}.irradianceSize,
+                median(stages.irradiance), median(stages.irradianceCpu));
+    std::printf("| whole bake (stages finished one by one) | %.1f | %.1f |\n", median(stages.total),
+                median(stages.cpuTotal));
     std::printf("\n| start-up piece (once) | ms |\n|---|---|\n");
     std::printf("| headless context | %.0f |\n", contextMs);
     std::printf("| IBL programs: GLSL compile + link (IblBaker) | %.0f |\n", bakerMs);

@@ -1,8 +1,11 @@
 #include "ibl/environment_maps.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 
 #include "core/error.h"
 
@@ -44,7 +47,7 @@ void drawFaces(GLuint fbo, GLuint cube, int level, int size, const gl::Program& 
 // One cube mip as texel_table.frag's two n x 6n tables (RGBA32F: the directions need the
 // precision, and the radiance is an exact copy of the half-float texels).
 struct TexelTable {
-    gl::Texture directions, radiance;
+    gl::Texture directions, radiance, runCones;
     int size = 0;
 };
 
@@ -61,11 +64,13 @@ TexelTable makeTexelTable(const gl::Program& program, GLuint cube, int level, in
     table.size = size;
     table.directions = tableTexture(size, 6 * size);
     table.radiance = tableTexture(size, 6 * size);
+    table.runCones = tableTexture(size, 6 * size);
     gl::Framebuffer fbo = gl::createFramebuffer();
     glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, table.directions.id(), 0);
     glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT1, table.radiance.id(), 0);
-    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glNamedFramebufferDrawBuffers(fbo.id(), 2, buffers);
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT2, table.runCones.id(), 0);
+    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+    glNamedFramebufferDrawBuffers(fbo.id(), 3, buffers);
     GLint previous = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
@@ -81,13 +86,18 @@ TexelTable makeTexelTable(const gl::Program& program, GLuint cube, int level, in
     return table;
 }
 
-// Binds `table` for a program that includes texel_table.glsl (units 1 and 2).
-void useTexelTable(const gl::Program& program, const TexelTable& table) {
+// Binds `table` for a program that includes texel_table.glsl (units 1 to 3).
+void setTexelTableUnits(const gl::Program& program) {
     program.set("uTexelDirections", 1);
     program.set("uTexelRadiance", 2);
+    program.set("uTexelRunCones", 3);
+}
+void useTexelTable(const gl::Program& program, const TexelTable& table) {
+    setTexelTableUnits(program);
     program.set("uTableSize", table.size);
     glBindTextureUnit(1, table.directions.id());
     glBindTextureUnit(2, table.radiance.id());
+    glBindTextureUnit(3, table.runCones.id());
 }
 
 // The mip of a cube of face `cubeSize` whose face is `size` (or the base level of a smaller cube).
@@ -100,20 +110,32 @@ int mipOfSize(int cubeSize, int size) {
 // Ends a pass for BakeTimings: waits for the GPU and returns the milliseconds since `start`.
 class PassClock {
   public:
-    explicit PassClock(bool enabled) : enabled_(enabled), start_(Clock::now()) {}
-    double lap() {
-        if (!enabled_) return 0.0;
+    explicit PassClock(bool enabled) : enabled_(enabled) { lap(); }
+    StageTime lap() {
+        if (!enabled_) return {};
         glFinish();
         Clock::time_point now = Clock::now();
-        double ms = std::chrono::duration<double, std::milli>(now - start_).count();
+        double cpu = cpuMs();
+        StageTime time{std::chrono::duration<double, std::milli>(now - start_).count(),
+                       cpu - startCpu_};
         start_ = now;
-        return ms;
+        startCpu_ = cpu;
+        return time;
     }
 
   private:
     using Clock = std::chrono::steady_clock;
+    static double cpuMs() {
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        auto ms = [](timeval t) {
+            return 1e3 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_usec);
+        };
+        return ms(usage.ru_utime) + ms(usage.ru_stime);
+    }
     bool enabled_;
-    Clock::time_point start_;
+    Clock::time_point start_ = Clock::now();
+    double startCpu_ = 0.0;
 };
 
 }  // namespace
@@ -148,7 +170,7 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     maps.irradianceSize = settings.irradianceSize;
     BakeTimings unused;
     BakeTimings& times = timings ? *timings : unused;
-    times.prefilterMs.clear();
+    times.prefilter.clear();
     PassClock clock(timings != nullptr);
 
     // Equirect: image row 0 (the top, v = 0 at +Y) is texture row 0, so texture t = v.
@@ -164,7 +186,7 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     glTextureParameteri(maps.equirect.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTextureParameteri(maps.equirect.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 
-    times.uploadMs = clock.lap();
+    times.upload = clock.lap();
 
     gl::Framebuffer fbo = gl::createFramebuffer();
     gl::VertexArray vao = gl::createVertexArray();
@@ -188,18 +210,26 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     glGenerateTextureMipmap(maps.cube.id());
     glTextureParameteri(maps.cube.id(), GL_TEXTURE_CUBE_MAP_SEAMLESS, GL_TRUE);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-    times.cubeMs = clock.lap();
+    times.cube = clock.lap();
 
     // 2. Prefiltered specular mips: level i at prefilterLevelRoughness(i). The exact sums and
     // the tails run over the table of the irradianceSourceSize mip.
-    int exactLevel = mipOfSize(settings.cubeSize, settings.irradianceSourceSize);
-    TexelTable exactTable = makeTexelTable(texelTable_, maps.cube.id(), exactLevel,
-                                           std::max(1, settings.cubeSize >> exactLevel));
+    std::map<int, TexelTable> tables;  // by face size, made on first use
+    auto tableOfSize = [&](int size) -> const TexelTable& {
+        int level = mipOfSize(settings.cubeSize, size);
+        int n = std::max(1, settings.cubeSize >> level);
+        auto found = tables.find(n);
+        if (found == tables.end())
+            found = tables.emplace(n, makeTexelTable(texelTable_, maps.cube.id(), level, n)).first;
+        return found->second;
+    };
     maps.prefiltered = cubeTexture(settings.prefilterSize, maps.prefilterLevels);
     prefilter_.use();
     prefilter_.set("uEnvCube", 0);
+    // The table's samplers must name their own units even in the levels that do not read them
+    // (a cube and a 2D sampler on one unit make the draw fail).
+    setTexelTableUnits(prefilter_);
     glBindTextureUnit(0, maps.cube.id());
-    useTexelTable(prefilter_, exactTable);
     prefilter_.set("uSourceSize", static_cast<float>(settings.cubeSize));
     prefilter_.set("uSourceMaxLod", static_cast<float>(cubeLevels - 1));
     prefilter_.set("uGridSize", settings.prefilterGridSize);
@@ -207,22 +237,28 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
         float roughness = prefilterLevelRoughness(level, maps.prefilterLevels);
         prefilter_.set("uPerceptualRoughness", roughness);
         bool exact = roughness >= settings.prefilterExactRoughness;
+        bool tail = !exact && roughness >= settings.prefilterTailRoughness;
         prefilter_.set("uExact", exact ? 1 : 0);
-        prefilter_.set("uTail", !exact && roughness >= settings.prefilterTailRoughness ? 1 : 0);
+        prefilter_.set("uTail", tail ? 1 : 0);
+        if (exact || tail) {
+            const TexelTable& table =
+                tableOfSize(exact ? settings.exactSourceSize : settings.tailSourceSize);
+            prefilter_.use();
+            useTexelTable(prefilter_, table);
+            glBindTextureUnit(0, maps.cube.id());
+        }
         drawFaces(fbo.id(), maps.prefiltered.id(), level,
                   std::max(1, settings.prefilterSize >> level), prefilter_);
-        times.prefilterMs.push_back(clock.lap());
+        times.prefilter.push_back(clock.lap());
     }
 
     // 3. Irradiance / pi.
     maps.irradiance = cubeTexture(settings.irradianceSize, 1);
-    int irradianceLevel = mipOfSize(settings.cubeSize, settings.irradianceSourceSize);
-    TexelTable irradianceTable = makeTexelTable(texelTable_, maps.cube.id(), irradianceLevel,
-                                                std::max(1, settings.cubeSize >> irradianceLevel));
+    const TexelTable& irradianceTable = tableOfSize(settings.irradianceSourceSize);
     irradiance_.use();
     useTexelTable(irradiance_, irradianceTable);
     drawFaces(fbo.id(), maps.irradiance.id(), 0, settings.irradianceSize, irradiance_);
-    times.irradianceMs = clock.lap();
+    times.irradiance = clock.lap();
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glBindVertexArray(0);

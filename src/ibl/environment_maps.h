@@ -24,9 +24,15 @@ struct IblSettings {
     // mip (prefilter.frag); the narrower ones by filtered importance sampling.
     float prefilterExactRoughness = 0.3f;
     float prefilterTailRoughness = 0.1f;
+    // Face sizes of the cube mips that the exact levels and the tails sum texel by texel
+    // (texel_table.frag). 16^2 instead of 32^2 was measured 4-6x further from a brute-force sum
+    // over the studio map (level 3: mean 1.1% vs 0.17%), so they stay at 32^2.
+    int exactSourceSize = 32;
+    int tailSourceSize = 32;
     int irradianceSize = 16;
     // Irradiance sums every texel of the cube mip of this face size (irradiance.frag); a 32^2 mip
-    // has 3.6 degree texels, far below the cosine kernel's width.
+    // has 3.6 degree texels, far below the cosine kernel's width. (16^2 was measured at a 35%
+    // worst error on the studio map, against 7% for 32^2: its lights sit near some horizon.)
     int irradianceSourceSize = 32;
 };
 
@@ -43,13 +49,17 @@ struct EnvironmentMaps {
     int cubeSize = 0, prefilterSize = 0, prefilterLevels = 0, irradianceSize = 0;
 };
 
-// Wall time of each pass of one bake, each ended by glFinish (only when asked for: the finishes
-// keep llvmpipe from overlapping passes). `pbrview bench raster` prints them.
+// The time of each pass of one bake, each ended by glFinish (only when asked for: the finishes
+// keep llvmpipe from overlapping passes). `pbrview bench raster` prints them. CPU time is the
+// process's (llvmpipe's threads included), the figure that other processes disturb least.
+struct StageTime {
+    double wallMs = 0.0, cpuMs = 0.0;
+};
 struct BakeTimings {
-    double uploadMs = 0.0;            // equirect upload and its mips
-    double cubeMs = 0.0;              // equirect -> cube and its mips
-    std::vector<double> prefilterMs;  // per prefiltered level
-    double irradianceMs = 0.0;
+    StageTime upload;                  // equirect upload and its mips
+    StageTime cube;                    // equirect -> cube and its mips
+    std::vector<StageTime> prefilter;  // per prefiltered level
+    StageTime irradiance;
 };
 
 // Holds the compiled precompute programs, so that a second environment costs only the passes.
