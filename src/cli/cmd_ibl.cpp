@@ -66,7 +66,7 @@ void run(const std::string& envName, const std::string& outDir, const std::strin
     std::unique_ptr<gl::Context> context = gl::createHeadlessContext(backend);
     gl::Texture msTexture = ibl::uploadMsTable();
     ibl::LutSettings lutSettings;
-    ibl::GpuLuts luts = ibl::computeLutsGpu(lutSettings, msTexture.id());
+    ibl::GpuLuts luts = ibl::makeLuts(lutSettings, msTexture.id());
     ibl::IblBaker baker;
     ibl::IblSettings settings;
     ibl::EnvironmentMaps maps = baker.bake(equirect, settings);

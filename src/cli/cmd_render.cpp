@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <string>
+#include <utility>
 
 #include "cli/command.h"
 #include "cli/scene_options.h"
@@ -57,11 +59,15 @@ void run(const RenderOptions& o) {
     settings.supersample = o.supersample;
     // raster::renderRaster's steps, one by one so that --stage-times can time them.
     StageTimes times;
-    Mesh mesh = loadModel(scene.model);
-    Image environment = loadEnvironment(scene.environment);
-    times.lap("load");
+    // The inputs load on a second thread while this one creates the context (llvmpipe's
+    // libraries take as long to load as the files); a bad file still fails before any GL work.
+    std::future<std::pair<Mesh, Image>> inputs = std::async(std::launch::async, [&scene] {
+        return std::pair<Mesh, Image>(loadModel(scene.model), loadEnvironment(scene.environment));
+    });
     std::unique_ptr<gl::Context> context = gl::createHeadlessContext(backend);
     times.lap("context");
+    auto [mesh, environment] = inputs.get();
+    times.lap("load");
     raster::Renderer renderer;
     // Finishing each step costs llvmpipe the overlap of consecutive passes: only when timed.
     if (o.stageTimes) glFinish();

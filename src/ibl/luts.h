@@ -38,4 +38,13 @@ struct GpuLuts {
 // Needs a current context; `msTable` is the texture of ms_texture.h (energy.glsl's hook).
 GpuLuts computeLutsGpu(const LutSettings& settings, GLuint msTable);
 
+// computeLutsCpu at the default LutSettings, computed at build time (lut_generator.cpp).
+const CpuLuts& builtinLuts();
+// Uploads CPU tables as the GPU pass lays them out (needs a current context).
+GpuLuts uploadLuts(const CpuLuts& luts);
+// What the renderer uses: the built-in tables at the default settings (no GPU pass, no shader
+// compilation at start-up; tests/ibl/lut_test.cpp holds GPU and CPU to agreement), the GPU
+// pass otherwise.
+GpuLuts makeLuts(const LutSettings& settings, GLuint msTable);
+
 }  // namespace pbr::ibl

@@ -58,7 +58,7 @@ Renderer::Renderer(const ibl::LutSettings& lutSettings)
       background_({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
                    {GL_FRAGMENT_SHADER, "raster/background.frag"}}),
       msTable_(ibl::uploadMsTable()),
-      luts_(ibl::computeLutsGpu(lutSettings, msTable_.id())),
+      luts_(ibl::makeLuts(lutSettings, msTable_.id())),
       baker_(std::make_unique<ibl::IblBaker>()),
       emptyVao_(gl::createVertexArray()) {
     // Texture units are fixed per program: bound once here, not in every draw().

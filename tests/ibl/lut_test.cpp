@@ -41,6 +41,32 @@ TEST(Luts, GpuMatchesCpu) {
     EXPECT_LT(worstCoat, 2e-3f);
 }
 
+// The tables the renderer uploads (computed at build time by lut_generator) are the CPU
+// reference's at the default settings, digit for digit (%.9e round-trips a float), and the GPU
+// upload holds them unchanged; GpuMatchesCpu above ties them to the GPU pass.
+TEST(Luts, BuiltinTablesAreTheCpuReference) {
+    ibl::LutSettings settings;
+    const ibl::CpuLuts& builtin = ibl::builtinLuts();
+    ibl::CpuLuts cpu = ibl::computeLutsCpu(settings);
+    ASSERT_EQ(builtin.size, cpu.size);
+    ASSERT_EQ(builtin.dfg.size(), cpu.dfg.size());
+    ASSERT_EQ(builtin.coat.size(), cpu.coat.size());
+    for (size_t k = 0; k < cpu.dfg.size(); ++k) {
+        ASSERT_EQ(builtin.dfg[k], cpu.dfg[k]) << "dfg texel " << k;
+        ASSERT_EQ(builtin.coat[k], cpu.coat[k]) << "coat texel " << k;
+    }
+    auto context = gl::createHeadlessContext(gl::Backend::OSMesa);
+    gl::Texture ms = ibl::uploadMsTable();
+    ibl::GpuLuts gpu = ibl::makeLuts(settings, ms.id());
+    Image dfg = ibl::readTexture2D(gpu.dfg.id(), 0);
+    Image coat = ibl::readTexture2D(gpu.coat.id(), 0);
+    ASSERT_EQ(dfg.width, settings.size);
+    for (size_t k = 0; k < cpu.dfg.size(); ++k) {
+        ASSERT_EQ(dfg.pixels[k], cpu.dfg[k]) << "uploaded dfg texel " << k;
+        ASSERT_EQ(coat.pixels[k], cpu.coat[k]) << "uploaded coat texel " << k;
+    }
+}
+
 // The shipped 32 x 32 x 256 table against a 32 x 32 x 4096 one at the same texels: the sample
 // count's error.
 TEST(Luts, ShippedSampleCountIsConverged) {
