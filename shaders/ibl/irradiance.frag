@@ -18,13 +18,14 @@ void main() {
     vec3 N = cubeFaceDirection(uFace, gl_FragCoord.xy / uSize);
     vec3 sum = vec3(0.0f);
     for (int y = 0; y < 6 * uTableSize; ++y) {
+        ivec2 row = tableRow(y);
         for (int x0 = 0; x0 < uTableSize; x0 += TEXEL_RUN) {
           int x1 = texelRunEnd(N, x0, y);
           for (int x = x0; x < x1; ++x) {
-            vec4 texel = texelFetch(uTexelDirections, ivec2(x, y), 0);
+            vec4 texel = tableDirection(row.x, row.y + x);
             float NoL = dot(N, texel.xyz);
             if (NoL <= 0.0f) continue;
-            sum += texelFetch(uTexelRadiance, ivec2(x, y), 0).rgb * (NoL * texel.w);
+            sum += tableRadiance(row.x, row.y + x) * (NoL * texel.w);
           }
         }
     }

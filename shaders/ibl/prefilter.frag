@@ -38,15 +38,16 @@ void main() {
         vec3 total = vec3(0.0f);
         float totalWeight = 0.0f;
         for (int y = 0; y < 6 * uTableSize; ++y) {
+            ivec2 row = tableRow(y);
             for (int x0 = 0; x0 < uTableSize; x0 += TEXEL_RUN) {
               int x1 = texelRunEnd(N, x0, y);
               for (int x = x0; x < x1; ++x) {
-                vec4 texel = texelFetch(uTexelDirections, ivec2(x, y), 0);
+                vec4 texel = tableDirection(row.x, row.y + x);
                 float NoL = dot(N, texel.xyz);
                 if (NoL <= 0.0f) continue;
                 float NoH = dot(N, normalize(N + texel.xyz));
                 float w = D_GGX(NoH, alpha) * NoL * texel.w;
-                total += texelFetch(uTexelRadiance, ivec2(x, y), 0).rgb * w;
+                total += tableRadiance(row.x, row.y + x) * w;
                 totalWeight += w;
               }
             }
@@ -86,10 +87,11 @@ void main() {
     // path does, skipping the window's texels.
     if (uTail != 0) {
         for (int y = 0; y < 6 * uTableSize; ++y) {
+            ivec2 row = tableRow(y);
             for (int x0 = 0; x0 < uTableSize; x0 += TEXEL_RUN) {
               int x1 = texelRunEnd(N, x0, y);
               for (int x = x0; x < x1; ++x) {
-                vec4 texel = texelFetch(uTexelDirections, ivec2(x, y), 0);
+                vec4 texel = tableDirection(row.x, row.y + x);
                 vec3 L = texel.xyz;
                 float NoL = dot(N, L);
                 if (NoL <= 0.0f) continue;
@@ -97,7 +99,7 @@ void main() {
                 if (max(abs(plane.x), abs(plane.y)) <= halfWidth) continue;
                 float NoH = dot(N, normalize(N + L));
                 float w = D_GGX(NoH, alpha) * NoL * texel.w;
-                sum += texelFetch(uTexelRadiance, ivec2(x, y), 0).rgb * w;
+                sum += tableRadiance(row.x, row.y + x) * w;
                 weight += w;
               }
             }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <string>
 
 #include "core/error.h"
 
@@ -48,8 +49,13 @@ void drawFaces(GLuint fbo, GLuint cube, int level, int size, const gl::Program& 
 // precision, and the radiance is an exact copy of the half-float texels).
 struct TexelTable {
     gl::Texture directions, radiance, runCones;
+    gl::Buffer blocks;  // texel_table.glsl's three uniform blocks
     int size = 0;
 };
+
+// texel_table.glsl's block layout: faces 2b, 2b + 1 per block, directions then radiance.
+constexpr int kTableBlockEntries = 2048;
+constexpr GLsizeiptr kTableBlockBytes = 2 * kTableBlockEntries * 16;
 
 gl::Texture tableTexture(int width, int height) {
     gl::Texture texture = gl::createTexture(GL_TEXTURE_2D);
@@ -60,6 +66,13 @@ gl::Texture tableTexture(int width, int height) {
 }
 
 TexelTable makeTexelTable(const gl::Program& program, GLuint cube, int level, int size) {
+    GLint maxBlockBytes = 0;
+    glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &maxBlockBytes);
+    if (2 * size * size > kTableBlockEntries || maxBlockBytes < kTableBlockBytes)
+        throw Error("IBL: a " + std::to_string(size) +
+                        "^2 texel table does not fit this driver's uniform blocks (" +
+                        std::to_string(maxBlockBytes) + " bytes)",
+                    1);
     TexelTable table;
     table.size = size;
     table.directions = tableTexture(size, 6 * size);
@@ -83,21 +96,34 @@ TexelTable makeTexelTable(const gl::Program& program, GLuint cube, int level, in
     glBindTextureUnit(0, cube);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    // Copied on the GPU side into the uniform blocks, two faces per block.
+    table.blocks = gl::createBuffer();
+    glNamedBufferStorage(table.blocks.id(), 3 * kTableBlockBytes, nullptr, 0);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, table.blocks.id());
+    const GLsizei bytes = 2 * size * size * 16;
+    for (int b = 0; b < 3; ++b) {
+        GLintptr offset = b * kTableBlockBytes;
+        glGetTextureSubImage(table.directions.id(), 0, 0, 2 * b * size, 0, size, 2 * size, 1,
+                             GL_RGBA, GL_FLOAT, bytes, reinterpret_cast<void*>(offset));
+        glGetTextureSubImage(table.radiance.id(), 0, 0, 2 * b * size, 0, size, 2 * size, 1, GL_RGBA,
+                             GL_FLOAT, bytes,
+                             reinterpret_cast<void*>(offset + kTableBlockBytes / 2));
+    }
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     return table;
 }
 
-// Binds `table` for a program that includes texel_table.glsl (units 1 to 3).
+// Binds `table` for a program that includes texel_table.glsl (unit 3, blocks 0 to 2).
 void setTexelTableUnits(const gl::Program& program) {
-    program.set("uTexelDirections", 1);
-    program.set("uTexelRadiance", 2);
     program.set("uTexelRunCones", 3);
 }
 void useTexelTable(const gl::Program& program, const TexelTable& table) {
     setTexelTableUnits(program);
     program.set("uTableSize", table.size);
-    glBindTextureUnit(1, table.directions.id());
-    glBindTextureUnit(2, table.radiance.id());
     glBindTextureUnit(3, table.runCones.id());
+    for (GLuint b = 0; b < 3; ++b)
+        glBindBufferRange(GL_UNIFORM_BUFFER, b, table.blocks.id(),
+                          static_cast<GLintptr>(b) * kTableBlockBytes, kTableBlockBytes);
 }
 
 // The mip of a cube of face `cubeSize` whose face is `size` (or the base level of a smaller cube).
