@@ -1,8 +1,9 @@
 // texel_table.frag — one mip of the environment cube as a flat table, one texel of the table per
 // cube texel (row face * n + j, column i): attachment 0 = (direction L of the texel centre, its
 // exact solid angle), attachment 1 = its radiance. The exact sums over every texel of a mip
-// (irradiance.frag, prefilter.frag) loop over this table, so that each term is two texelFetch
-// instead of a cube-map lookup and four atan (llvmpipe spends most of the precompute there).
+// (irradiance.frag, prefilter.frag) loop over this table (copied into uniform blocks,
+// texel_table.glsl), so that each term is two block loads instead of a cube-map lookup and four
+// atan recomputed for every output texel (llvmpipe spent most of the precompute there).
 #include "../shared/bridge.glsl"
 #include "../shared/math.glsl"
 #include "cube_face.glsl"
@@ -14,8 +15,8 @@ uniform int uSourceSize;   // its face size n
 
 layout(location = 0) out vec4 outDirection;
 layout(location = 1) out vec4 outRadiance;
-// At the first texel of each run of TEXEL_RUN texels of a row: the run's bounding cone (axis,
-// sine of its half-angle), so that a sum can skip a run that lies wholly below its horizon.
+// Every texel: the bounding cone (axis, sine of its half-angle) of its run of TEXEL_RUN texels
+// of the row, so that a sum can skip a run that lies wholly below its horizon.
 layout(location = 2) out vec4 outRunCone;
 
 void main() {

@@ -3,8 +3,8 @@
 // at a dynamically uniform index once for all lanes, where a texelFetch gathers lane by lane,
 // which made the sums about twice as slow. Block b holds faces 2b and 2b + 1 (2 n^2 entries,
 // n <= 32 so that a block fits the 64 KiB GL_MAX_UNIFORM_BLOCK_SIZE of llvmpipe and desktop
-// drivers; the baker checks it); row y of the table
-// (face * n + j) starts at entry (y - 2 b n) n of block b = y / (2 n).
+// drivers; the baker checks it); row y of the table (face * n + j) starts at entry
+// (y - 2 b n) n of block b = y / (2 n).
 #ifndef PBR_IBL_TEXEL_TABLE_GLSL
 #define PBR_IBL_TEXEL_TABLE_GLSL
 
@@ -13,8 +13,8 @@ layout(std140, binding = 0) uniform TexelTableBlock {
     vec4 directions[TABLE_BLOCK_ENTRIES];  // (L, solid angle)
     vec4 radiance[TABLE_BLOCK_ENTRIES];    // (radiance, 1)
 } uTable[3];
-uniform sampler2D uTexelRunCones;  // texel_table.frag's outRunCone
-uniform int uTableSize;              // n; the table holds 6 n^2 entries
+uniform sampler2D uTexelRunCones;  // texel_table.frag's outRunCone (read once per run)
+uniform int uTableSize;            // n; the table holds 6 n^2 entries
 
 // Texels per run of a row that share one bounding cone.
 #define TEXEL_RUN 8

@@ -20,8 +20,9 @@ struct IblSettings {
     int prefilterLevels = 6;  // roughness of level i: prefilterLevelRoughness
     // Narrower lobes: a gridSize^2 quadrature over the lobe's support (prefilter.frag).
     int prefilterGridSize = 24;
-    // Levels of at least this roughness are integrated exactly over the irradianceSourceSize
-    // mip (prefilter.frag); the narrower ones by filtered importance sampling.
+    // Levels of at least this roughness are integrated exactly over the exactSourceSize mip
+    // (prefilter.frag); the narrower ones by the grid quadrature, plus the tail over the
+    // tailSourceSize mip from prefilterTailRoughness up.
     float prefilterExactRoughness = 0.3f;
     float prefilterTailRoughness = 0.1f;
     // Face sizes of the cube mips that the exact levels and the tails sum texel by texel
