@@ -1,9 +1,15 @@
 #include "ibl/environment_maps.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "core/error.h"
+#include "core/shading.h"
 
 namespace pbr::ibl {
 
@@ -40,6 +46,125 @@ void drawFaces(GLuint fbo, GLuint cube, int level, int size, const gl::Program& 
     }
 }
 
+// One cube mip as texel_table.frag's two n x 6n tables (RGBA32F: the directions need the
+// precision, and the radiance is an exact copy of the half-float texels).
+struct TexelTable {
+    gl::Texture directions, radiance, runCones;
+    gl::Buffer blocks;  // texel_table.glsl's three uniform blocks
+    int size = 0;
+};
+
+// texel_table.glsl's block layout: faces 2b, 2b + 1 per block, directions then radiance.
+constexpr int kTableBlockEntries = 2048;
+constexpr GLsizeiptr kTableBlockBytes = 2 * kTableBlockEntries * 16;
+
+gl::Texture tableTexture(int width, int height) {
+    gl::Texture texture = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(texture.id(), 1, GL_RGBA32F, width, height);
+    glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    return texture;
+}
+
+TexelTable makeTexelTable(const gl::Program& program, GLuint cube, int level, int size) {
+    GLint maxBlockBytes = 0;
+    glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &maxBlockBytes);
+    if (2 * size * size > kTableBlockEntries || maxBlockBytes < kTableBlockBytes)
+        throw Error("IBL: a " + std::to_string(size) +
+                        "^2 texel table does not fit this driver's uniform blocks (" +
+                        std::to_string(maxBlockBytes) + " bytes)",
+                    1);
+    TexelTable table;
+    table.size = size;
+    table.directions = tableTexture(size, 6 * size);
+    table.radiance = tableTexture(size, 6 * size);
+    table.runCones = tableTexture(size, 6 * size);
+    gl::Framebuffer fbo = gl::createFramebuffer();
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, table.directions.id(), 0);
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT1, table.radiance.id(), 0);
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT2, table.runCones.id(), 0);
+    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+    glNamedFramebufferDrawBuffers(fbo.id(), 3, buffers);
+    GLint previous = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+    gl::checkFramebuffer("an environment texel table");
+    glViewport(0, 0, size, 6 * size);
+    program.use();
+    program.set("uEnvCube", 0);
+    program.set("uSourceLevel", level);
+    program.set("uSourceSize", size);
+    glBindTextureUnit(0, cube);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    // Copied on the GPU side into the uniform blocks, two faces per block.
+    table.blocks = gl::createBuffer();
+    glNamedBufferStorage(table.blocks.id(), 3 * kTableBlockBytes, nullptr, 0);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, table.blocks.id());
+    const GLsizei bytes = 2 * size * size * 16;
+    for (int b = 0; b < 3; ++b) {
+        GLintptr offset = b * kTableBlockBytes;
+        glGetTextureSubImage(table.directions.id(), 0, 0, 2 * b * size, 0, size, 2 * size, 1,
+                             GL_RGBA, GL_FLOAT, bytes, reinterpret_cast<void*>(offset));
+        glGetTextureSubImage(table.radiance.id(), 0, 0, 2 * b * size, 0, size, 2 * size, 1, GL_RGBA,
+                             GL_FLOAT, bytes,
+                             reinterpret_cast<void*>(offset + kTableBlockBytes / 2));
+    }
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    return table;
+}
+
+// Binds `table` for a program that includes texel_table.glsl (unit 3, blocks 0 to 2).
+void setTexelTableUnits(const gl::Program& program) {
+    program.set("uTexelRunCones", 3);
+}
+void useTexelTable(const gl::Program& program, const TexelTable& table) {
+    setTexelTableUnits(program);
+    program.set("uTableSize", table.size);
+    glBindTextureUnit(3, table.runCones.id());
+    for (GLuint b = 0; b < 3; ++b)
+        glBindBufferRange(GL_UNIFORM_BUFFER, b, table.blocks.id(),
+                          static_cast<GLintptr>(b) * kTableBlockBytes, kTableBlockBytes);
+}
+
+// The mip of a cube of face `cubeSize` whose face is `size` (or the base level of a smaller cube).
+int mipOfSize(int cubeSize, int size) {
+    int level = 0;
+    while ((cubeSize >> level) > size) ++level;
+    return level;
+}
+
+// Ends a pass for BakeTimings: waits for the GPU and returns the milliseconds since `start`.
+class PassClock {
+  public:
+    explicit PassClock(bool enabled) : enabled_(enabled) { lap(); }
+    StageTime lap() {
+        if (!enabled_) return {};
+        glFinish();
+        Clock::time_point now = Clock::now();
+        double cpu = cpuMs();
+        StageTime time{std::chrono::duration<double, std::milli>(now - start_).count(),
+                       cpu - startCpu_};
+        start_ = now;
+        startCpu_ = cpu;
+        return time;
+    }
+
+  private:
+    using Clock = std::chrono::steady_clock;
+    static double cpuMs() {
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        auto ms = [](timeval t) {
+            return 1e3 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_usec);
+        };
+        return ms(usage.ru_utime) + ms(usage.ru_stime);
+    }
+    bool enabled_;
+    Clock::time_point start_ = Clock::now();
+    double startCpu_ = 0.0;
+};
+
 }  // namespace
 
 float prefilterLevelRoughness(int level, int levels) {
@@ -53,10 +178,13 @@ IblBaker::IblBaker()
                {GL_FRAGMENT_SHADER, "ibl/equirect_to_cube.frag"}}),
       prefilter_(
           {{GL_VERTEX_SHADER, "ibl/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "ibl/prefilter.frag"}}),
-      irradiance_({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
-                   {GL_FRAGMENT_SHADER, "ibl/irradiance.frag"}}) {}
+      irradiance_(
+          {{GL_VERTEX_SHADER, "ibl/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "ibl/irradiance.frag"}}),
+      texelTable_({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
+                   {GL_FRAGMENT_SHADER, "ibl/texel_table.frag"}}) {}
 
-EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& settings) const {
+EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& settings,
+                               BakeTimings* timings) const {
     if (equirect.width < 2 || equirect.height < 1 ||
         equirect.pixels.size() != static_cast<size_t>(equirect.width) * equirect.height)
         throw Error("environment image is empty or malformed");
@@ -67,6 +195,10 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     maps.prefilterSize = settings.prefilterSize;
     maps.prefilterLevels = std::min(settings.prefilterLevels, mipCount(settings.prefilterSize));
     maps.irradianceSize = settings.irradianceSize;
+    BakeTimings unused;
+    BakeTimings& times = timings ? *timings : unused;
+    times.prefilter.clear();
+    PassClock clock(timings != nullptr);
 
     // Equirect: image row 0 (the top, v = 0 at +Y) is texture row 0, so texture t = v.
     int equirectLevels = mipCount(std::max(equirect.width, equirect.height));
@@ -80,6 +212,8 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     glTextureParameteri(maps.equirect.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(maps.equirect.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTextureParameteri(maps.equirect.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+    times.upload = clock.lap();
 
     gl::Framebuffer fbo = gl::createFramebuffer();
     gl::VertexArray vao = gl::createVertexArray();
@@ -103,41 +237,73 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     glGenerateTextureMipmap(maps.cube.id());
     glTextureParameteri(maps.cube.id(), GL_TEXTURE_CUBE_MAP_SEAMLESS, GL_TRUE);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    times.cube = clock.lap();
 
-    // 2. Prefiltered specular mips: level i at prefilterLevelRoughness(i).
+    // 2. Prefiltered specular mips: level i at prefilterLevelRoughness(i). The exact sums and
+    // the tails run over the table of the irradianceSourceSize mip.
+    std::map<int, TexelTable> tables;  // by face size, made on first use
+    auto tableOfSize = [&](int size) -> const TexelTable& {
+        int level = mipOfSize(settings.cubeSize, size);
+        int n = std::max(1, settings.cubeSize >> level);
+        auto found = tables.find(n);
+        if (found == tables.end())
+            found = tables.emplace(n, makeTexelTable(texelTable_, maps.cube.id(), level, n)).first;
+        return found->second;
+    };
     maps.prefiltered = cubeTexture(settings.prefilterSize, maps.prefilterLevels);
     prefilter_.use();
     prefilter_.set("uEnvCube", 0);
+    // The table's samplers must name their own units even in the levels that do not read them
+    // (a cube and a 2D sampler on one unit make the draw fail).
+    setTexelTableUnits(prefilter_);
     glBindTextureUnit(0, maps.cube.id());
     prefilter_.set("uSourceSize", static_cast<float>(settings.cubeSize));
     prefilter_.set("uSourceMaxLod", static_cast<float>(cubeLevels - 1));
+    prefilter_.set("uGridSize", settings.prefilterGridSize);
+    // Narrow lobes whose grid is finer than a base texel read lod 0 (prefilter.frag clamps): a
+    // sampler without mips then gives the same texels without llvmpipe's mip-selection work.
+    GLuint baseLevelSampler = 0;
+    glCreateSamplers(1, &baseLevelSampler);
+    glSamplerParameteri(baseLevelSampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glSamplerParameteri(baseLevelSampler, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(baseLevelSampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(baseLevelSampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     for (int level = 0; level < maps.prefilterLevels; ++level) {
         float roughness = prefilterLevelRoughness(level, maps.prefilterLevels);
         prefilter_.set("uPerceptualRoughness", roughness);
-        // Lobes at least as wide as roughness prefilterExactRoughness are summed over a 32^2 mip.
         bool exact = roughness >= settings.prefilterExactRoughness;
-        int sourceLevel = 0;
-        while ((settings.cubeSize >> sourceLevel) > settings.irradianceSourceSize) ++sourceLevel;
-        prefilter_.set("uExactSourceSize",
-                       exact ? std::max(1, settings.cubeSize >> sourceLevel) : 0);
-        prefilter_.set("uExactSourceLevel", sourceLevel);
-        prefilter_.set("uGridSize", settings.prefilterGridSize);
         bool tail = !exact && roughness >= settings.prefilterTailRoughness;
-        prefilter_.set("uTailSourceSize", tail ? std::max(1, settings.cubeSize >> sourceLevel) : 0);
+        prefilter_.set("uExact", exact ? 1 : 0);
+        prefilter_.set("uTail", tail ? 1 : 0);
+        if (exact || tail) {
+            const TexelTable& table =
+                tableOfSize(exact ? settings.exactSourceSize : settings.tailSourceSize);
+            prefilter_.use();
+            useTexelTable(prefilter_, table);
+            glBindTextureUnit(0, maps.cube.id());
+        }
+        // prefilter.frag's window and grid lod (narrow-lobe branch), to pick the sampler.
+        float alpha = std::max(roughness * roughness, shading::GGX_ALPHA_MIN);
+        float halfWidth = std::min(std::tan(2.0f * std::atan(8.0f * alpha)), 4.0f);
+        float gridLod =
+            std::log2(2.0f * halfWidth / static_cast<float>(settings.prefilterGridSize) /
+                      (2.0f / static_cast<float>(settings.cubeSize)));
+        glBindSampler(0, roughness > 0.0f && !exact && gridLod < -0.5f ? baseLevelSampler : 0);
         drawFaces(fbo.id(), maps.prefiltered.id(), level,
                   std::max(1, settings.prefilterSize >> level), prefilter_);
+        glBindSampler(0, 0);  // the texel tables of later levels read the mips
+        times.prefilter.push_back(clock.lap());
     }
+
+    glDeleteSamplers(1, &baseLevelSampler);
 
     // 3. Irradiance / pi.
     maps.irradiance = cubeTexture(settings.irradianceSize, 1);
+    const TexelTable& irradianceTable = tableOfSize(settings.irradianceSourceSize);
     irradiance_.use();
-    irradiance_.set("uEnvCube", 0);
-    // The mip whose face is irradianceSourceSize (or the base level of a smaller cube).
-    int sourceLevel = 0;
-    while ((settings.cubeSize >> sourceLevel) > settings.irradianceSourceSize) ++sourceLevel;
-    irradiance_.set("uSourceLevel", sourceLevel);
-    irradiance_.set("uSourceSize", std::max(1, settings.cubeSize >> sourceLevel));
+    useTexelTable(irradiance_, irradianceTable);
     drawFaces(fbo.id(), maps.irradiance.id(), 0, settings.irradianceSize, irradiance_);
+    times.irradiance = clock.lap();
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glBindVertexArray(0);
