@@ -15,6 +15,45 @@ FN vec2 equirectUvFromDirection(vec3 d) {
     return vec2(u, v);
 }
 
+// atan(t) for t in [0, 1]: t P(t^2), P the degree-7 least-squares fit of atan(t) / t at 400
+// Chebyshev nodes (in long double). Max error in float over [0, 1]: 1.4e-7 rad (about 2 ulp of
+// atan(1)), measured on 2e6 points.
+FN float atanUnitInterval(float t) {
+    float s = t * t;
+    float p = -0.00407330925f;
+    p = p * s + 0.0219466109f;
+    p = p * s - 0.0560631752f;
+    p = p * s + 0.0965625644f;
+    p = p * s - 0.139158025f;
+    p = p * s + 0.199485093f;
+    p = p * s - 0.333301067f;
+    p = p * s + 0.999999464f;
+    return t * p;
+}
+
+// atan2(y, x) in (-pi, pi] from atanUnitInterval by octant folding; 0 at the origin. About 20
+// float operations instead of libm's atan2f (~125 instructions on the path tracer's hot path).
+FN float equirectAtan2(float y, float x) {
+    float ax = abs(x);
+    float ay = abs(y);
+    float big = max(ax, ay);
+    float t = big > 0.0f ? min(ax, ay) / big : 0.0f;
+    float a = atanUnitInterval(t);
+    if (ay > ax) a = 0.5f * PI - a;
+    if (x < 0.0f) a = PI - a;
+    return y < 0.0f ? -a : a;
+}
+
+// equirectUvFromDirection for unit d with equirectAtan2 for both angles, theta = atan2(sqrt(x^2 +
+// z^2), y) instead of acos(y). The path tracer's form; the rasterizer keeps the exact one. Error
+// against the true uv (tests/trace/equirect_fast_test.cpp): u 7.8e-8, v 1.1e-7, where libm's
+// atan2/acos form has u 9.2e-8, v 1.4e-5 (acos near the poles); the two differ by <= 1.2e-7 in u.
+FN vec2 equirectUvFromDirectionFast(vec3 d) {
+    float u = 0.5f + equirectAtan2(d.x, -d.z) / TWO_PI;
+    float v = equirectAtan2(sqrt(d.x * d.x + d.z * d.z), d.y) / PI;
+    return vec2(u, v);
+}
+
 FN vec3 equirectDirectionFromUv(vec2 uv) {
     float phi = (uv.x - 0.5f) * TWO_PI;
     float theta = uv.y * PI;
@@ -24,6 +63,8 @@ FN vec3 equirectDirectionFromUv(vec2 uv) {
 
 // Solid angle per unit uv area at row v: dOmega = 2 pi^2 sin(theta) du dv.
 FN float equirectSolidAngleDensity(float v) { return 2.0f * PI * PI * sin(v * PI); }
+// The same from sin(theta) where a caller has it (sqrt(x^2 + z^2) of a unit direction).
+FN float equirectSolidAngleDensityFromSin(float sinTheta) { return 2.0f * PI * PI * sinTheta; }
 
 // Environment rotation, shared by the rasterizer and the path tracer: a scene's
 // environmentRotation of +angle turns the map by +angle about +Y (right-handed), so a world

@@ -135,7 +135,7 @@ glm::vec3 EnvironmentMap::lookupUv(glm::vec2 uv) const {
 }
 
 glm::vec3 EnvironmentMap::lookup(glm::vec3 direction) const {
-    return lookupUv(shading::equirectUvFromDirection(direction));
+    return lookupUv(shading::equirectUvFromDirectionFast(direction));
 }
 
 EnvironmentSample EnvironmentMap::sample(uint32_t bits, float uAlias, float uX, float uY) const {
@@ -164,21 +164,24 @@ EnvironmentSample EnvironmentMap::sampleDirection(uint32_t bits, float uAlias, f
     return s;
 }
 
-float EnvironmentMap::pdfUv(glm::vec2 uv) const {
+float EnvironmentMap::pdfUv(glm::vec2 uv, float sinTheta) const {
     int x = glm::clamp(int(uv.x * float(width_)), 0, width_ - 1);
     int y = glm::clamp(int(uv.y * float(height_)), 0, height_ - 1);
-    float jacobian = shading::equirectSolidAngleDensity(uv.y);
+    float jacobian = shading::equirectSolidAngleDensityFromSin(sinTheta);
     if (!(jacobian > 0.0f)) return 0.0f;
     return pdfUv_[size_t(y) * size_t(width_) + size_t(x)] / jacobian;
 }
 
+// sin(theta) of a unit direction is sqrt(x^2 + z^2): no sin(v pi) after the uv mapping.
 float EnvironmentMap::pdf(glm::vec3 direction) const {
-    return pdfUv(shading::equirectUvFromDirection(direction));
+    return pdfUv(shading::equirectUvFromDirectionFast(direction),
+                 std::sqrt(direction.x * direction.x + direction.z * direction.z));
 }
 
 EnvironmentLookup EnvironmentMap::lookupWithPdf(glm::vec3 direction) const {
-    glm::vec2 uv = shading::equirectUvFromDirection(direction);
-    return EnvironmentLookup{lookupUv(uv), pdfUv(uv)};
+    glm::vec2 uv = shading::equirectUvFromDirectionFast(direction);
+    float sinTheta = std::sqrt(direction.x * direction.x + direction.z * direction.z);
+    return EnvironmentLookup{lookupUv(uv), pdfUv(uv, sinTheta)};
 }
 
 }  // namespace pbr::trace

@@ -14,6 +14,10 @@
 // with Walker's alias method (Vose 1991), then the position inside the texel uniformly.
 // Density per solid angle: pdf = pdf_uv / (2 pi^2 sin(theta)) (equirectSolidAngleDensity).
 //
+// Directions map to uv with equirectUvFromDirectionFast (equirect.glsl: polynomial atan2 for
+// both angles), which differs from the rasterizer's equirectUvFromDirection by at most 1.2e-7
+// in u (two ulps) and is nearer the true v than acos (tests/trace/equirect_fast_test.cpp).
+//
 // All directions here are in the map's own frame; the integrator applies the scene's rotation
 // (rotateY of shared equirect.glsl).
 #pragma once
@@ -63,7 +67,7 @@ class EnvironmentMap {
     EnvironmentLookup lookupWithPdf(glm::vec3 direction) const;
 
   private:
-    float pdfUv(glm::vec2 uv) const;  // per unit solid angle, at equirect uv
+    float pdfUv(glm::vec2 uv, float sinTheta) const;  // per unit solid angle, at equirect uv
 
     int width_;
     int height_;

@@ -7,7 +7,8 @@ add_executable(trace_tests
     mirror_test.cpp
     determinism_test.cpp
     environment_map_test.cpp
-    path_sampler_test.cpp)
+    path_sampler_test.cpp
+    equirect_fast_test.cpp)
 target_link_libraries(trace_tests PRIVATE pbr_trace GTest::gtest GTest::gtest_main)
 gtest_discover_tests(trace_tests DISCOVERY_TIMEOUT 60)
 
