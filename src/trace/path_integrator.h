@@ -90,7 +90,11 @@ struct PathIntegrator {
     }
 
     // `ray` has already been found to hit at `hit`; returns the radiance it carries back.
-    glm::vec3 radiance(Ray ray, RayHit hit, PathSampler& sampler) const {
+    // flatten: GCC inlines the whole shared BSDF (sample, eval, pdf) into the loop, where it
+    // otherwise calls them out of line with the ~100-byte BsdfParams copied per call; with them
+    // inline it also shares the common terms of eval and pdf. Same bits; 6% fewer instructions
+    // per path on the canonical sphere scene (callgrind).
+    [[gnu::flatten]] glm::vec3 radiance(Ray ray, RayHit hit, PathSampler& sampler) const {
         constexpr float kInfinity = std::numeric_limits<float>::infinity();
         glm::vec3 L(0.0f);
         glm::vec3 beta(1.0f);
@@ -121,10 +125,10 @@ struct PathIntegrator {
 
             // Next-event estimation: one environment sample, shadow-tested.
             if (strategy != Strategy::BsdfOnly) {
-                glm::uvec2 choice = sampler.next2DBits();
+                PathSampler::BitsAndFloat choice = sampler.nextBitsAndFloat();
                 glm::vec2 position = sampler.next2D();
-                EnvironmentSample ls = environment.map->sampleDirection(
-                    choice.x, sobol::toFloat(choice.y), position.x, position.y);
+                EnvironmentSample ls =
+                    environment.map->sampleDirection(choice.bits, choice.u, position.x, position.y);
                 if (ls.pdf > 0.0f) {
                     glm::vec3 wiWorld = environment.mapToWorld * ls.direction;
                     glm::vec3 wi = frame.toLocal(wiWorld);

@@ -12,6 +12,7 @@
 // of the thread or of the order in which pixels or passes run.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 
@@ -84,6 +85,26 @@ inline float toFloat(uint32_t bits) {
     return float(bits >> 8) * 0x1p-24f;
 }
 
+inline constexpr std::array<uint8_t, 256> kReversedBytes = [] {
+    std::array<uint8_t, 256> table{};
+    for (uint32_t i = 0; i < 256; ++i) {
+        uint32_t r = 0;
+        for (int b = 0; b < 8; ++b) r |= ((i >> b) & 1u) << (7 - b);
+        table[i] = uint8_t(r);
+    }
+    return table;
+}();
+
+// toFloat(reverseBits(x)), bit for bit: only the low 24 bits of x reach the float, so three
+// byte-table reads reverse them (19 x86-64 instructions where reverseBits and toFloat take 22).
+// Every scrambled coordinate that ends as a float goes through here.
+inline float reversedToFloat(uint32_t x) {
+    uint32_t r = (uint32_t(kReversedBytes[x & 0xFFu]) << 16) |
+                 (uint32_t(kReversedBytes[(x >> 8) & 0xFFu]) << 8) |
+                 uint32_t(kReversedBytes[(x >> 16) & 0xFFu]);
+    return float(r) * 0x1p-24f;
+}
+
 }  // namespace sobol
 
 class PathSampler {
@@ -105,19 +126,29 @@ class PathSampler {
             uint32_t a = rng().nextUint();
             return glm::uvec2(a, rng().nextUint());
         }
-        uint32_t seed = nextSeed();
-        // The shuffled index owenScramble(sampleIndex, seed); Sobol dimension 0 is
-        // reverseBits(index) and dimension 1 reverseBits(dimension1Unreversed(index)), so their
-        // Owen scrambles reverseBits(laineKarras(reverseBits(.))) lose two reversals each.
-        uint32_t index = sobol::reverseBits(sobol::laineKarras(reversedIndex_, seed));
-        uint32_t x = sobol::reverseBits(sobol::laineKarras(index, sobol::hashCombine(seed, 1u)));
-        uint32_t y = sobol::reverseBits(
-            sobol::laineKarras(sobol::dimension1Unreversed(index), sobol::hashCombine(seed, 2u)));
-        return glm::uvec2(x, y);
+        glm::uvec2 r = scrambled2D();
+        return glm::uvec2(sobol::reverseBits(r.x), sobol::reverseBits(r.y));
     }
     glm::vec2 next2D() {
-        glm::uvec2 b = next2DBits();
-        return glm::vec2(sobol::toFloat(b.x), sobol::toFloat(b.y));
+        if (request_ >= kQmcRequests) {
+            glm::uvec2 b = next2DBits();
+            return glm::vec2(sobol::toFloat(b.x), sobol::toFloat(b.y));
+        }
+        glm::uvec2 r = scrambled2D();
+        return glm::vec2(sobol::reversedToFloat(r.x), sobol::reversedToFloat(r.y));
+    }
+    // One 2D request as a 32-bit integer (next2DBits().x) and a float (toFloat of .y).
+    struct BitsAndFloat {
+        uint32_t bits;
+        float u;
+    };
+    BitsAndFloat nextBitsAndFloat() {
+        if (request_ >= kQmcRequests) {
+            glm::uvec2 b = next2DBits();
+            return BitsAndFloat{b.x, sobol::toFloat(b.y)};
+        }
+        glm::uvec2 r = scrambled2D();
+        return BitsAndFloat{sobol::reverseBits(r.x), sobol::reversedToFloat(r.y)};
     }
     // One dimension: the Owen-scrambled van der Corput sequence at a shuffled index.
     float next1D() {
@@ -125,23 +156,42 @@ class PathSampler {
             ++request_;
             return rng().nextFloat();
         }
-        uint32_t seed = nextSeed();
-        uint32_t index = sobol::reverseBits(sobol::laineKarras(reversedIndex_, seed));
-        return sobol::toFloat(
-            sobol::reverseBits(sobol::laineKarras(index, sobol::hashCombine(seed, 1u))));
+        glm::uvec3 seeds = nextSeeds();
+        uint32_t index = sobol::reverseBits(sobol::laineKarras(reversedIndex_, seeds.x));
+        return sobol::reversedToFloat(sobol::laineKarras(index, seeds.y));
     }
     // Independent numbers (Russian roulette and the deep bounces).
     float nextIndependent() { return rng().nextFloat(); }
 
   private:
-    uint32_t nextSeed() { return sobol::hash32(pixelSeed_ + 0x9e3779b9u * ++request_); }
+    // The next QMC request's 2D point before its final bit reversal (the Owen scramble is
+    // reverseBits(laineKarras(.)), and the reversal is left to the caller, who may need only the
+    // 24 bits that a float keeps).
+    glm::uvec2 scrambled2D() {
+        glm::uvec3 seeds = nextSeeds();
+        // The shuffled index owenScramble(sampleIndex, seed); Sobol dimension 0 is
+        // reverseBits(index) and dimension 1 reverseBits(dimension1Unreversed(index)), so their
+        // Owen scrambles reverseBits(laineKarras(reverseBits(.))) lose two reversals each.
+        uint32_t index = sobol::reverseBits(sobol::laineKarras(reversedIndex_, seeds.x));
+        return glm::uvec2(sobol::laineKarras(index, seeds.y),
+                          sobol::laineKarras(sobol::dimension1Unreversed(index), seeds.z));
+    }
+    // Request r's seeds (r counted from 1): the shuffle's, then the x and y scrambles'.
+    glm::uvec3 seedsOf(uint32_t r) const {
+        uint32_t seed = sobol::hash32(pixelSeed_ + 0x9e3779b9u * r);
+        return glm::uvec3(seed, sobol::hashCombine(seed, 1u), sobol::hashCombine(seed, 2u));
+    }
+    glm::uvec3 nextSeeds() { return seedsOf(++request_); }
     // Seeded on first use: most camera paths (every one that ends within the QMC requests
     // without reaching Russian roulette) never draw from it, and seeding costs two 64-bit
     // hashes. The stream is the same whenever it starts.
     Pcg32& rng() {
-        if (!rng_) rng_.emplace(hashSeed(rngSeed_, sampleIndex_));
+        if (!rng_) seedRng();
         return *rng_;
     }
+    // Out of line: the rare path stays out of the integrator's loop, and GCC's
+    // -Wmaybe-uninitialized no longer mistakes the optional's state for unset.
+    [[gnu::noinline]] void seedRng() { rng_.emplace(hashSeed(rngSeed_, sampleIndex_)); }
 
     uint32_t pixelSeed_;
     uint32_t reversedIndex_;

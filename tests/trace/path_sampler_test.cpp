@@ -76,5 +76,15 @@ TEST(PathSampler, EachPointIsUniformAcrossPixels) {
     EXPECT_LT(chiSquare(counts1d), 330.5);
 }
 
+TEST(PathSampler, ReversedBytesAreReverseBits) {
+    Pcg32 rng(3);
+    for (int i = 0; i < 100000; ++i) {
+        uint32_t x = rng.nextUint();
+        ASSERT_EQ(sobol::reversedToFloat(x), sobol::toFloat(sobol::reverseBits(x))) << x;
+    }
+    EXPECT_EQ(sobol::reversedToFloat(0u), 0.0f);
+    EXPECT_EQ(sobol::reversedToFloat(1u), 0.5f);
+}
+
 }  // namespace
 }  // namespace pbr::test
