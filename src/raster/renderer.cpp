@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <string>
 
 #include "core/camera.h"
 #include "core/error.h"
 #include "ibl/ms_texture.h"
 #include "image/environment.h"
+#include "raster/closed_mesh.h"
 
 namespace pbr::raster {
 
@@ -28,21 +31,71 @@ gl::Buffer uploadBuffer(const std::vector<T>& data) {
     return buffer;
 }
 
-void setMaterial(const gl::Program& program, const Material& m) {
-    program.set("uMaterial.baseColor", m.baseColor);
-    program.set("uMaterial.metallic", m.metallic);
-    program.set("uMaterial.roughness", m.roughness);
-    program.set("uMaterial.specular", m.specular);
-    program.set("uMaterial.specularTint", m.specularTint);
-    program.set("uMaterial.anisotropic", m.anisotropic);
-    program.set("uMaterial.sheen", m.sheen);
-    program.set("uMaterial.sheenTint", m.sheenTint);
-    program.set("uMaterial.clearcoat", m.clearcoat);
-    program.set("uMaterial.clearcoatGloss", m.clearcoatGloss);
-    program.set("uMaterial.subsurface", m.subsurface);
-    program.set("uMaterial.transmission", m.transmission);
-    program.set("uMaterial.ior", m.ior);
-    program.set("uMaterial.model", m.model);
+// makeBsdfParams depends on the material alone: it runs here once per draw, from the same shared
+// source (src/core/shading.h) the fragment shader used to run per fragment (with its E_avg
+// table lookup), and the shader reads the result as a uniform.
+const char* const kBsdfParamFields[] = {"model",
+                                        "diffuseColor",
+                                        "sheenColor",
+                                        "perceptualRoughness",
+                                        "subsurface",
+                                        "specularF0",
+                                        "specularWeight",
+                                        "alphaX",
+                                        "alphaY",
+                                        "clearcoat",
+                                        "clearcoatAlpha",
+                                        "transmissionWeight",
+                                        "transmissionColor",
+                                        "eta",
+                                        "energyCompensation",
+                                        "msRoughness",
+                                        "msEavg",
+                                        "msFresnel"};
+
+void setBsdfParams(const gl::Program& program, const shading::BsdfParams& p) {
+    program.set("uParams.model", p.model);
+    program.set("uParams.diffuseColor", p.diffuseColor);
+    program.set("uParams.sheenColor", p.sheenColor);
+    program.set("uParams.perceptualRoughness", p.perceptualRoughness);
+    program.set("uParams.subsurface", p.subsurface);
+    program.set("uParams.specularF0", p.specularF0);
+    program.set("uParams.specularWeight", p.specularWeight);
+    program.set("uParams.alphaX", p.alphaX);
+    program.set("uParams.alphaY", p.alphaY);
+    program.set("uParams.clearcoat", p.clearcoat);
+    program.set("uParams.clearcoatAlpha", p.clearcoatAlpha);
+    program.set("uParams.transmissionWeight", p.transmissionWeight);
+    program.set("uParams.transmissionColor", p.transmissionColor);
+    program.set("uParams.eta", p.eta);
+    program.set("uParams.energyCompensation", p.energyCompensation ? 1 : 0);
+    program.set("uParams.msRoughness", p.msRoughness);
+    program.set("uParams.msEavg", p.msEavg);
+    program.set("uParams.msFresnel", p.msFresnel);
+}
+
+// A BsdfParams field that the shader reads but setBsdfParams does not upload would read 0: fail
+// when the program is built instead (a field added to bsdf.glsl must be added to both lists above).
+void checkBsdfParamsUploaded(const gl::Program& program) {
+    GLint count = 0;
+    glGetProgramiv(program.id(), GL_ACTIVE_UNIFORMS, &count);
+    const std::string prefix = "uParams.";
+    for (GLint i = 0; i < count; ++i) {
+        char name[256];
+        GLsizei length = 0;
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(program.id(), static_cast<GLuint>(i), sizeof(name), &length, &size,
+                           &type, name);
+        std::string uniform(name, static_cast<size_t>(length));
+        if (uniform.rfind(prefix, 0) != 0) continue;
+        std::string field = uniform.substr(prefix.size());
+        if (std::find(std::begin(kBsdfParamFields), std::end(kBsdfParamFields), field) ==
+            std::end(kBsdfParamFields))
+            throw Error("raster/pbr.frag reads BsdfParams." + field +
+                            ", which Renderer does not upload (src/raster/renderer.cpp)",
+                        1);
+    }
 }
 
 // Texture units of the shading pass.
@@ -54,27 +107,56 @@ constexpr float kBlurRoughness = 0.5f;
 }  // namespace
 
 Renderer::Renderer(const ibl::LutSettings& lutSettings)
-    : shading_({{GL_VERTEX_SHADER, "raster/mesh.vert"}, {GL_FRAGMENT_SHADER, "raster/pbr.frag"}}),
-      background_({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
-                   {GL_FRAGMENT_SHADER, "raster/background.frag"}}),
-      msTable_(ibl::uploadMsTable()),
+    : msTable_(ibl::uploadMsTable()),
       luts_(ibl::computeLutsGpu(lutSettings, msTable_.id())),
       baker_(std::make_unique<ibl::IblBaker>()),
-      emptyVao_(gl::createVertexArray()) {
-    // Texture units are fixed per program: bound once here, not in every draw().
-    background_.use();
-    background_.set("uEquirect", static_cast<int>(kEquirect));
-    background_.set("uPrefiltered", static_cast<int>(kPrefiltered));
-    shading_.use();
-    shading_.set("uMsTable", static_cast<int>(kMsTable));
-    shading_.set("uDfgLut", static_cast<int>(kDfg));
-    shading_.set("uCoatLut", static_cast<int>(kCoat));
-    shading_.set("uPrefiltered", static_cast<int>(kPrefiltered));
-    shading_.set("uIrradiance", static_cast<int>(kIrradiance));
-    glUseProgram(0);
-}
+      emptyVao_(gl::createVertexArray()) {}
 
 Renderer::~Renderer() = default;
+
+const gl::Program& Renderer::backgroundProgram(BackgroundKind kind) const {
+    const int mode = static_cast<int>(kind);
+    auto it = backgroundVariants_.find(mode);
+    if (it != backgroundVariants_.end()) return it->second;
+    gl::Program program(
+        {{GL_VERTEX_SHADER, "ibl/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "raster/background.frag"}},
+        {"BACKGROUND_MODE " + std::to_string(mode)});
+    // Texture units are fixed per program: bound once here, not in every draw().
+    program.use();
+    program.set("uEquirect", static_cast<int>(kEquirect));
+    program.set("uPrefiltered", static_cast<int>(kPrefiltered));
+    return backgroundVariants_.emplace(mode, std::move(program)).first->second;
+}
+
+const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p) const {
+    // A lobe whose weight is exactly 0 is compiled out (pbr.frag sets it to that same 0, so the
+    // image does not change): llvmpipe runs both sides of a branch for a SIMD batch, and the
+    // unused transmission, clearcoat, sheen and subsurface code was a third of the shading.
+    const bool lambert = p.model == shading::MATERIAL_MODEL_LAMBERT;
+    std::vector<std::string> defines;
+    if (lambert) defines.push_back("PBR_LAMBERT");
+    if (!lambert && p.transmissionWeight == 0.0f) defines.push_back("PBR_NO_TRANSMISSION");
+    if (!lambert && p.clearcoat == 0.0f) defines.push_back("PBR_NO_CLEARCOAT");
+    if (!lambert && p.sheenColor == glm::vec3(0.0f)) defines.push_back("PBR_NO_SHEEN");
+    if (!lambert && p.subsurface == 0.0f) defines.push_back("PBR_NO_SUBSURFACE");
+    if (!lambert && !p.energyCompensation) defines.push_back("PBR_NO_ENERGY_COMPENSATION");
+    std::string key;
+    for (const std::string& define : defines) key += define + " ";
+    auto it = shadingVariants_.find(key);
+    if (it != shadingVariants_.end()) return it->second;
+    // Compiled on first use and kept: llvmpipe takes about a second per program, so a material
+    // edit pays it once per combination of used lobes, never per slider step.
+    gl::Program program(
+        {{GL_VERTEX_SHADER, "raster/mesh.vert"}, {GL_FRAGMENT_SHADER, "raster/pbr.frag"}}, defines);
+    program.use();
+    program.set("uMsTable", static_cast<int>(kMsTable));
+    program.set("uDfgLut", static_cast<int>(kDfg));
+    program.set("uCoatLut", static_cast<int>(kCoat));
+    program.set("uPrefiltered", static_cast<int>(kPrefiltered));
+    program.set("uIrradiance", static_cast<int>(kIrradiance));
+    checkBsdfParamsUploaded(program);
+    return shadingVariants_.emplace(key, std::move(program)).first->second;
+}
 
 void Renderer::setEnvironment(const Image& equirect, const ibl::IblSettings& settings) {
     environment_ = baker_->bake(equirect, settings);
@@ -110,6 +192,7 @@ void Renderer::setModel(const Mesh& mesh) {
     meshBounds(mesh, lo, hi);
     boundsCenter_ = 0.5f * (lo + hi);
     boundsRadius_ = std::max(0.5f * glm::length(hi - lo), 1e-6f);
+    closed_ = isClosedOutward(mesh);
 }
 
 void Renderer::draw(const Scene& scene, int width, int height) const {
@@ -118,51 +201,81 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     // Depth range from the model's bounding sphere: tight planes keep 24-bit depth precise.
     float centerDistance = glm::length(boundsCenter_ - frame.eye);
     float zFar = centerDistance + 1.01f * boundsRadius_;
-    float zNear = std::max(centerDistance - 1.01f * boundsRadius_, 1e-4f * zFar);
+    float nearestDistance = centerDistance - 1.01f * boundsRadius_;
+    float zNear = std::max(nearestDistance, 1e-4f * zFar);
     glm::mat4 viewProjection = projectionMatrix(frame, zNear, zFar) * viewMatrix(frame);
     float rotation = glm::radians(scene.environmentRotationDeg);
 
     glViewport(0, 0, width, height);
     glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     glClearDepth(1.0);
     glClear(GL_DEPTH_BUFFER_BIT);
+    if (scene.view.background.kind == BackgroundKind::Transparent) {
+        // The transparent background is (0, 0, 0, 0) exactly: a clear writes it without shading.
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, 0, width, height);
+        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+    }
 
-    // Background: covers every pixel, alpha 0.
-    glDisable(GL_DEPTH_TEST);
-    glDepthMask(GL_FALSE);
-    background_.use();
-    background_.set("uBlurLod", std::sqrt(kBlurRoughness) *
-                                    static_cast<float>(environment_.prefilterLevels - 1));
-    background_.set("uEnvRotation", rotation);
-    background_.set("uMode", static_cast<int>(scene.view.background.kind));
-    background_.set("uColor", scene.view.background.color);
-    background_.set("uInverseViewProjection", glm::inverse(viewProjection));
-    background_.set("uViewport", glm::vec2(static_cast<float>(width), static_cast<float>(height)));
-    background_.set("uEye", frame.eye);
-    glBindTextureUnit(kEquirect, environment_.equirect.id());
-    glBindTextureUnit(kPrefiltered, environment_.prefiltered.id());
-    glBindVertexArray(emptyVao_.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-
-    // Model.
+    // Model first; the background then writes only the samples the model left uncovered.
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    shading_.use();
-    shading_.set("uViewProjection", viewProjection);
-    shading_.set("uEye", frame.eye);
-    shading_.set("uEnergyCompensation", scene.energyCompensation ? 1 : 0);
-    setMaterial(shading_, scene.material);
-    shading_.set("uEnvRotation", rotation);
-    shading_.set("uPrefilteredMaxLod", static_cast<float>(environment_.prefilterLevels - 1));
+    // Back faces of a closed mesh are hidden from an eye outside it; with the bounding sphere
+    // wholly in front of the near plane (zNear not clamped) no clipping opens the mesh. On the
+    // default sphere the culled back faces were 57% of the frame's CPU time.
+    if (closed_ && nearestDistance >= zNear) {
+        glEnable(GL_CULL_FACE);
+        glFrontFace(GL_CCW);
+        glCullFace(GL_BACK);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+    const shading::BsdfParams params =
+        shading::makeBsdfParams(scene.material, scene.energyCompensation);
+    const gl::Program& shading = shadingProgram(params);
+    shading.use();
+    shading.set("uViewProjection", viewProjection);
+    shading.set("uEye", frame.eye);
+    setBsdfParams(shading, params);
+    shading.set("uClearcoatGloss", scene.material.clearcoatGloss);
+    shading.set("uEnvRotation", rotation);
+    shading.set("uPrefilteredMaxLod", static_cast<float>(environment_.prefilterLevels - 1));
     glBindTextureUnit(kMsTable, msTable_.id());
     glBindTextureUnit(kDfg, luts_.dfg.id());
     glBindTextureUnit(kCoat, luts_.coat.id());
+    glBindTextureUnit(kPrefiltered, environment_.prefiltered.id());
     glBindTextureUnit(kIrradiance, environment_.irradiance.id());
     glBindVertexArray(meshVao_.id());
     glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_CULL_FACE);
+
+    // Background, alpha 0, behind the model: depth range [1, 1] puts it on the far plane, where
+    // LEQUAL passes only the samples the model left at the cleared depth 1.
+    if (scene.view.background.kind != BackgroundKind::Transparent) {
+        glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_FALSE);
+        glDepthRange(1.0, 1.0);
+        const gl::Program& background = backgroundProgram(scene.view.background.kind);
+        background.use();
+        background.set("uBlurLod", std::sqrt(kBlurRoughness) *
+                                       static_cast<float>(environment_.prefilterLevels - 1));
+        background.set("uEnvRotation", rotation);
+        background.set("uColor", scene.view.background.color);
+        background.set("uInverseViewProjection", glm::inverse(viewProjection));
+        background.set("uViewport",
+                       glm::vec2(static_cast<float>(width), static_cast<float>(height)));
+        background.set("uEye", frame.eye);
+        glBindTextureUnit(kEquirect, environment_.equirect.id());
+        glBindVertexArray(emptyVao_.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glDepthRange(0.0, 1.0);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+    }
     glBindVertexArray(0);
 }
 

@@ -4,10 +4,13 @@
 // Costs are split by how often they change: the constructor compiles the programs and builds
 // the environment-independent LUTs; setEnvironment() runs the IBL precompute (once per map);
 // setModel() uploads a mesh; draw()/render() are per frame and recompute nothing (a material or
-// camera slider only changes uniforms).
+// camera slider only changes uniforms, except that a lobe weight leaving or reaching 0 selects
+// another specialisation of the shading program, compiled once on first use).
 #pragma once
 
+#include <map>
 #include <memory>
+#include <string>
 
 #include "core/mesh.h"
 #include "core/scene.h"
@@ -55,7 +58,14 @@ class Renderer {
     GLuint msTableTexture() const { return msTable_.id(); }
 
   private:
-    gl::Program shading_, background_;
+    // The shading program specialised for the lobes `p` uses (compiled on first use, cached).
+    const gl::Program& shadingProgram(const shading::BsdfParams& p) const;
+
+    // The background program for one BackgroundKind other than Transparent (likewise cached).
+    const gl::Program& backgroundProgram(BackgroundKind kind) const;
+
+    mutable std::map<std::string, gl::Program> shadingVariants_;
+    mutable std::map<int, gl::Program> backgroundVariants_;
     gl::Texture msTable_;
     ibl::GpuLuts luts_;
     std::unique_ptr<ibl::IblBaker> baker_;
@@ -66,6 +76,7 @@ class Renderer {
     GLsizei indexCount_ = 0;
     glm::vec3 boundsCenter_{0.0f};
     float boundsRadius_ = 1.0f;
+    bool closed_ = false;  // isClosedOutward: back faces may be culled
     // The offscreen targets of render(), kept while the size stays.
     struct Target;
     std::unique_ptr<Target> target_;
