@@ -46,7 +46,8 @@ class Renderer {
 
     // Draws background and model into the framebuffer bound to GL_DRAW_FRAMEBUFFER (the GUI's
     // window, or an FBO) over the viewport (0, 0, width, height). Linear radiance out, alpha =
-    // coverage; the caller's framebuffer decides about MSAA and tone mapping.
+    // coverage; the caller's framebuffer decides about MSAA and tone mapping. It needs a depth
+    // attachment: the model hides itself and, drawn first, the background behind it.
     void draw(const Scene& scene, int width, int height) const;
 
     // Renders scene.view.width x height into an internal float target and reads it back: linear
