@@ -4,10 +4,13 @@
 // Costs are split by how often they change: the constructor compiles the programs and builds
 // the environment-independent LUTs; setEnvironment() runs the IBL precompute (once per map);
 // setModel() uploads a mesh; draw()/render() are per frame and recompute nothing (a material or
-// camera slider only changes uniforms).
+// camera slider only changes uniforms, except that a lobe weight leaving or reaching 0 selects
+// another specialisation of the shading program, compiled once on first use).
 #pragma once
 
+#include <map>
 #include <memory>
+#include <string>
 
 #include "core/mesh.h"
 #include "core/scene.h"
@@ -43,7 +46,8 @@ class Renderer {
 
     // Draws background and model into the framebuffer bound to GL_DRAW_FRAMEBUFFER (the GUI's
     // window, or an FBO) over the viewport (0, 0, width, height). Linear radiance out, alpha =
-    // coverage; the caller's framebuffer decides about MSAA and tone mapping.
+    // coverage; the caller's framebuffer decides about MSAA and tone mapping. It needs a depth
+    // attachment: the model hides itself and, drawn first, the background behind it.
     void draw(const Scene& scene, int width, int height) const;
 
     // Renders scene.view.width x height into an internal float target and reads it back: linear
@@ -55,7 +59,14 @@ class Renderer {
     GLuint msTableTexture() const { return msTable_.id(); }
 
   private:
-    gl::Program shading_, background_;
+    // The shading program specialised for the lobes `p` uses (compiled on first use, cached).
+    const gl::Program& shadingProgram(const shading::BsdfParams& p) const;
+
+    // The background program for one BackgroundKind other than Transparent (likewise cached).
+    const gl::Program& backgroundProgram(BackgroundKind kind) const;
+
+    mutable std::map<std::string, gl::Program> shadingVariants_;
+    mutable std::map<int, gl::Program> backgroundVariants_;
     gl::Texture msTable_;
     ibl::GpuLuts luts_;
     std::unique_ptr<ibl::IblBaker> baker_;
@@ -66,6 +77,7 @@ class Renderer {
     GLsizei indexCount_ = 0;
     glm::vec3 boundsCenter_{0.0f};
     float boundsRadius_ = 1.0f;
+    bool closed_ = false;  // isClosedOutward: back faces may be culled
     // The offscreen targets of render(), kept while the size stays.
     struct Target;
     std::unique_ptr<Target> target_;
