@@ -15,6 +15,7 @@
 
 uniform samplerCube uPrefiltered;
 uniform samplerCube uIrradiance;  // E(n) / pi
+uniform sampler2D uEquirect;      // the source map at full resolution, with mips
 uniform sampler2D uDfgLut;        // A, B, Burley albedo, HK albedo over (NoV, roughness)
 uniform sampler2D uCoatLut;       // sheen albedo (NoV), clearcoat albedo (NoV, gloss)
 uniform float uPrefilteredMaxLod;
@@ -29,6 +30,31 @@ vec3 envDirection(vec3 d) { return rotateY(d, -uEnvRotation); }
 vec3 prefilteredRadiance(vec3 d, float perceptualRoughness) {
     float lod = sqrt(saturate(perceptualRoughness)) * uPrefilteredMaxLod;
     return textureLod(uPrefiltered, envDirection(d), lod).rgb;
+}
+
+// Footprint and source of the sharp lobes (measured against the tracer, relMAE studio/outdoor):
+// kFootprintScale: the textureGrad footprint per unit GGX alpha (chrome 0.027/0.039 at 1,
+// 0.027/0.041 at 2, 0.022/0.052 at 4); kPixelFootprint scales the pixel's covariance (chrome
+// 0.033/0.064 at 0.5, 0.027/0.041 at 1, 0.025/0.044 at 2, 0.131/0.103 at 4). Below
+// kSharpAlpha.x the taps read the source equirect, above kSharpAlpha.y the prefiltered chain,
+// whose levels 0 and 1 (128^2 and 64^2 faces) blur more than such lobes.
+const float kFootprintScale = 2.0f;
+const float kPixelFootprint = 1.0f;
+const vec2 kSharpAlpha = vec2(0.002f, 0.008f);
+// The source equirect averaged over a round footprint `width` radians across about d, through
+// the equirect's own mips (textureGrad with the mapping's analytic Jacobian, so the u seam and
+// the rows' shrinking azimuth are handled): the map the tracer reads, without the cube's
+// resampling and the mirror level's halved resolution.
+vec3 equirectFootprintRadiance(vec3 d, float width) {
+    vec3 e = envDirection(d);
+    vec3 t1 =
+        normalize(abs(e.y) < 0.999f ? cross(e, vec3(0.0f, 1.0f, 0.0f)) : vec3(1.0f, 0.0f, 0.0f));
+    vec3 t2 = cross(e, t1);
+    float rxz2 = max(e.x * e.x + e.z * e.z, 1e-6f);
+    // d(phi) = (-z dx + x dz) / (x^2 + z^2), d(theta) = -dy / sqrt(x^2 + z^2)  (equirect.glsl).
+    vec2 g1 = vec2((-e.z * t1.x + e.x * t1.z) / (TWO_PI * rxz2), -t1.y / (PI * sqrt(rxz2)));
+    vec2 g2 = vec2((-e.z * t2.x + e.x * t2.z) / (TWO_PI * rxz2), -t2.y / (PI * sqrt(rxz2)));
+    return textureGrad(uEquirect, equirectUvFromDirection(e), g1 * width, g2 * width).rgb;
 }
 vec3 diffuseIrradiance(vec3 n) { return textureLod(uIrradiance, envDirection(n), 0.0f).rgb; }
 
@@ -64,9 +90,11 @@ vec3 diffuseDominantDirection(vec3 N, vec3 V, float NoV, float alpha) {
 // prefiltered level of C's minor axis, at taps along the major axis whose spread adds the rest
 // of the major variance (kLobeTapSpread: against the tracer on studio, 0.2/0.45/0.6/1.0 gave
 // brushed_steel + copper + polished_gold relMAE sums 1.23/0.87/0.81/1.68 at 128 spp).
+// dRdx, dRdy: R's change over the fragment (dFdx, dFdy), whose box footprint joins C.
 const float kLobeTapSpread = 0.6f;
 const int kMaxLobeTaps = 8;
-vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alphaX, float alphaY) {
+vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alphaX, float alphaY,
+                           vec3 dRdx, vec3 dRdy) {
     vec3 R = reflect(-V, N);
     vec3 along = V - N * NoV;
     float len2 = dot(along, along);
@@ -82,6 +110,15 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     float q = mix(NoV, 1.0f, smoothstep(0.3f, 0.5f, sqrt(sqrt(alphaX * alphaY))));
     float cpp = dot(c * c, s2) * q * q;
     float cdp = dot(a * c, s2) * q;
+    // The pixel's footprint: the tracer box-filters each pixel, so R sweeps dRdx, dRdy over it;
+    // a box of width |d| has variance |d|^2 / 12 in L, i.e. |d|^2 / 24 in alpha^2 units of the
+    // half-angle slopes (alpha^2 = 2 slope variance, L = 2 slope).
+    vec3 inPlane0 = normalize(cross(across, R));
+    vec2 px = vec2(dot(dRdx, inPlane0), dot(dRdx, across));
+    vec2 py = vec2(dot(dRdy, inPlane0), dot(dRdy, across));
+    cdd += kPixelFootprint * (px.x * px.x + py.x * py.x) / 24.0f;
+    cpp += kPixelFootprint * (px.y * px.y + py.y * py.y) / 24.0f;
+    cdp += kPixelFootprint * (px.x * px.y + py.x * py.y) / 24.0f;
     float halfTrace = 0.5f * (cdd + cpp);
     float root = sqrt(max(halfTrace * halfTrace - (cdd * cpp - cdp * cdp), 0.0f));
     float major = halfTrace + root, minor = max(halfTrace - root, 0.0f);
@@ -98,13 +135,24 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     int n = int(clamp(ceil(1.5f * spread / max(minorAlpha, 1e-4f)), 2.0f, float(kMaxLobeTaps)));
     float fn = float(n);
     float w = spread * sqrt(3.0f * (fn - 1.0f) / (fn + 1.0f));
-    float minorRoughness = sqrt(minorAlpha);
-    vec3 sum = vec3(0.0f);
-    for (int i = 0; i < n; ++i) {
-        float x = -w + 2.0f * w * float(i) / (fn - 1.0f);
-        sum += prefilteredRadiance(normalize(R + tan(x) * axis), minorRoughness);
+    // The taps' source is chosen once per fragment: one loop in the common case.
+    float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, minorAlpha);
+    vec3 sharp = vec3(0.0f), wide = vec3(0.0f);
+    if (t < 1.0f) {
+        for (int i = 0; i < n; ++i) {
+            float x = -w + 2.0f * w * float(i) / (fn - 1.0f);
+            sharp += equirectFootprintRadiance(normalize(R + tan(x) * axis),
+                                               kFootprintScale * minorAlpha);
+        }
     }
-    return sum / fn;
+    if (t > 0.0f) {
+        float minorRoughness = sqrt(minorAlpha);
+        for (int i = 0; i < n; ++i) {
+            float x = -w + 2.0f * w * float(i) / (fn - 1.0f);
+            wide += prefilteredRadiance(normalize(R + tan(x) * axis), minorRoughness);
+        }
+    }
+    return mix(sharp, wide, t) / fn;
 }
 
 vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss) {
@@ -124,7 +172,8 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     vec3 base = (p.diffuseColor * diffuseAlbedo + p.sheenColor * coatLut.x) * irradiance;
 
     // GGX specular [1] and its multiple-scattering lobe [2].
-    vec3 specular = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY) *
+    vec3 dRdx = dFdx(R), dRdy = dFdy(R);
+    vec3 specular = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy) *
                     (p.specularF0 * dfg.x + dfg.y);
     // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
     // uniform), so it takes the cosine-weighted irradiance around N.

@@ -71,6 +71,7 @@ Renderer::Renderer(const ibl::LutSettings& lutSettings)
     shading_.set("uCoatLut", static_cast<int>(kCoat));
     shading_.set("uPrefiltered", static_cast<int>(kPrefiltered));
     shading_.set("uIrradiance", static_cast<int>(kIrradiance));
+    shading_.set("uEquirect", static_cast<int>(kEquirect));
     glUseProgram(0);
 }
 
@@ -161,6 +162,7 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     glBindTextureUnit(kDfg, luts_.dfg.id());
     glBindTextureUnit(kCoat, luts_.coat.id());
     glBindTextureUnit(kIrradiance, environment_.irradiance.id());
+    glBindTextureUnit(kEquirect, environment_.equirect.id());
     glBindVertexArray(meshVao_.id());
     glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
