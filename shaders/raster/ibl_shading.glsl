@@ -155,6 +155,44 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     return mix(sharp, wide, t) / fn;
 }
 
+// The clearcoat's GTR1 lobe (Burley 2012 eq. 4, D ~ 1 / (alpha^2 cos^2 + sin^2)) as GGX lobes:
+// with t = tan(theta_h), 1 / (alpha^2 + t^2) = integral over a > alpha of 2 a / (a^2 + t^2)^2,
+// so D_GTR1 = 2 pi c cos^2(theta_h) * integral D_GGX(a) da / a: GGX lobes spread uniformly in
+// log a from alpha up (the cos^2 cuts them off toward a ~ 1). Half of a gloss-0.95 coat's light
+// lies beyond 11 degrees of R, which one sharp lookup misses and one round lookup at alpha
+// blurs into the peak. The log-a range is split at the midpoints between the sharp lobe
+// (the source equirect) and the prefiltered levels above it (alpha_k = (k/max)^4).
+// kCoatTopLogAlpha: where the log-a range ends, measured (car_paint relMAE studio/outdoor:
+// 0.157/0.096 at log a = -0.7, 0.157/0.088 at -1.5, 0.164/0.083 at -2.5; one round lookup at
+// alpha: 0.187/0.096).
+const float kCoatTopLogAlpha = -1.5f;
+vec3 coatLobeRadiance(vec3 R, float alpha, vec3 dRdx, vec3 dRdy) {
+    float logAlpha = log(alpha);
+    float top = kCoatTopLogAlpha;
+    float span = max(top - logAlpha, 1e-3f);
+    float previous = logAlpha;  // log alpha of the last node
+    float lower = logAlpha;     // where the last node's band starts
+    vec3 sum = vec3(0.0f);
+    // First node: the sharp lobe, one round read of the source over the lobe and the pixel's
+    // mean footprint variance ((|dRdx|^2 + |dRdy|^2) / 2 / 24, as in reflectedLobeRadiance).
+    float sharpAlpha = sqrt(alpha * alpha + (dot(dRdx, dRdx) + dot(dRdy, dRdy)) / 48.0f);
+    vec3 radiancePrevious = equirectFootprintRadiance(R, kFootprintScale * sharpAlpha);
+    int levels = int(uPrefilteredMaxLod + 0.5f);
+    for (int k = 1; k <= levels; ++k) {
+        float levelAlpha = pow(float(k) / uPrefilteredMaxLod, 4.0f);
+        float node = log(levelAlpha);
+        if (node <= previous + 0.5f) continue;
+        float mid = min(0.5f * (previous + node), top);
+        sum += radiancePrevious * max(mid - lower, 0.0f);
+        lower = mid;
+        if (lower >= top) break;  // the rest of the range is empty: no more reads
+        previous = node;
+        radiancePrevious = textureLod(uPrefiltered, envDirection(R), float(k)).rgb;
+    }
+    sum += radiancePrevious * max(top - lower, 0.0f);
+    return sum / span;
+}
+
 vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss) {
     float NoV = clamp(dot(N, V), 1e-4f, 1.0f);
     if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * diffuseIrradiance(N);
@@ -199,11 +237,11 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     }
 
     if (p.clearcoat <= 0.0f) return base;
-    // Clearcoat: a second lookup with the coat's GGX-equivalent roughness sqrt(alpha), its
-    // albedo from the LUT, and the base attenuated by 1 - clearcoat F_coat(NoV).
+    // Clearcoat: GTR1 read as a spread of GGX lobes (coatLobeRadiance), its albedo from the
+    // LUT, and the base attenuated by 1 - clearcoat F_coat(NoV).
     vec2 coatAlbedo = texture(uCoatLut, lutCoord(NoV, clearcoatGloss)).xy;
-    vec3 Rc = reflect(-V, N);
-    vec3 coat = p.clearcoat * coatAlbedo.y * prefilteredRadiance(Rc, sqrt(p.clearcoatAlpha));
+    vec3 coat = p.clearcoat * coatAlbedo.y *
+                coatLobeRadiance(R, p.clearcoatAlpha, dRdx, dRdy);
     return coat + (1.0f - p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV)) * base;
 }
 
