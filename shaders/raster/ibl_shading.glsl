@@ -5,7 +5,8 @@
 // [1] Karis 2013, "Real Shading in Unreal Engine 4": split sum, DFG scale/bias.
 // [2] Kulla & Conty 2017: multiple scattering, albedo F_ms (1 - E(NoV)), near-diffuse angular shape.
 // [3] Walter et al. 2007, "Microfacet Models for Refraction", eq. 14: the reflection Jacobian.
-// [4] Filament "solid sphere" refraction model for the transmitted lookup.
+// [4] The transmitted lookups follow the chords of a sphere (Filament's "solid sphere" idea,
+//     with the exact exit normal and internal reflections).
 // [5] Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", sec. 4.9.3 and listing 26: the
 //     dominant direction of the Disney diffuse lobe. (Their specular dominant direction,
 //     listing 22, was measured too: it raised relMAE against the tracer on 6 of 8 opaque presets.)
@@ -155,6 +156,17 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     return mix(sharp, wide, t) / fn;
 }
 
+// A round lobe of GGX alpha about d, widened by the footprint of d over the fragment (ddx, ddy;
+// the same variance convention as reflectedLobeRadiance), from the source equirect or the
+// prefiltered chain as reflectedLobeRadiance chooses.
+vec3 footprintLobeRadiance(vec3 d, float alpha, vec3 ddx, vec3 ddy) {
+    float a = sqrt(alpha * alpha + kPixelFootprint * (dot(ddx, ddx) + dot(ddy, ddy)) / 48.0f);
+    float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, a);
+    vec3 sharp = t < 1.0f ? equirectFootprintRadiance(d, kFootprintScale * a) : vec3(0.0f);
+    vec3 wide = t > 0.0f ? prefilteredRadiance(d, sqrt(a)) : vec3(0.0f);
+    return mix(sharp, wide, t);
+}
+
 // The clearcoat's GTR1 lobe (Burley 2012 eq. 4, D ~ 1 / (alpha^2 cos^2 + sin^2)) as GGX lobes:
 // with t = tan(theta_h), 1 / (alpha^2 + t^2) = integral over a > alpha of 2 a / (a^2 + t^2)^2,
 // so D_GTR1 = 2 pi c cos^2(theta_h) * integral D_GGX(a) da / a: GGX lobes spread uniformly in
@@ -225,15 +237,38 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // geometry of non-spherical models, thickness-dependent blur, and anything behind the model
     // other than the environment.
     if (p.transmissionWeight > 0.0f) {
-        float reflectance = dielectricF0(p.eta) * dfg.x + dfg.y;
+        // The exact Fresnel of lobe_dielectric (as the transmitted weights below, so that a
+        // uniform environment gives F + (1 - F) exactly); it ignores roughness, which only
+        // matters for rough glass (the Schlick split sum measured 0.240/0.058 here vs 0.208/0.056
+        // studio/outdoor).
+        float reflectance = F_Dielectric(NoV, p.eta);
+        vec3 reflected = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy);
+        // The exit geometry of a sphere [4]: for a convex surface that is locally a sphere
+        // centred along -N, the chord from the entry point along r leaves where the normal is
+        // N - 2 (N.r) r (independent of the radius), at the same cosine as it entered, so the
+        // exit never totally reflects and its Fresnel factor equals the entry's. The internal
+        // reflections leave by the next chords likewise: weights (1 - F)^2 F^k for k = 0, 1,
+        // and the rest of the series, (1 - F) F^2, on the third exit, so the paths sum to 1 - F.
+        // Misses: thickness-dependent blur of rough glass, non-spherical exits, anything behind
+        // the model but the environment. Each crossing tints by transmissionColor; the internal
+        // reflections do not (bsdf.glsl).
+        float F = F_Dielectric(NoV, p.eta);
         vec3 r = refract(-V, N, 1.0f / p.eta);
-        float NoR = dot(N, r);
-        vec3 exitNormal = normalize(NoR * r - 0.5f * N);
-        vec3 t = refract(r, exitNormal, p.eta);
-        if (dot(t, t) <= 0.0f) t = r;  // total internal reflection at the modelled exit
-        vec3 transmitted = p.transmissionColor * p.transmissionColor *
-                           prefilteredRadiance(t, roughness) * (1.0f - reflectance);
-        base += p.transmissionWeight * (prefilteredRadiance(R, roughness) * reflectance + transmitted);
+        vec3 exit1 = N - 2.0f * dot(N, r) * r;
+        vec3 t1 = refract(r, -exit1, p.eta);
+        vec3 r2 = reflect(r, exit1);
+        vec3 exit2 = exit1 - 2.0f * dot(exit1, r2) * r2;
+        vec3 t2 = refract(r2, -exit2, p.eta);
+        vec3 r3 = reflect(r2, exit2);
+        vec3 exit3 = exit2 - 2.0f * dot(exit2, r3) * r3;
+        vec3 t3 = refract(r3, -exit3, p.eta);
+        float alpha = sqrt(p.alphaX * p.alphaY);
+        vec3 transmitted =
+            sqr(1.0f - F) * footprintLobeRadiance(t1, alpha, dFdx(t1), dFdy(t1)) +
+            sqr(1.0f - F) * F * footprintLobeRadiance(t2, alpha, dFdx(t2), dFdy(t2)) +
+            (1.0f - F) * F * F * footprintLobeRadiance(t3, alpha, dFdx(t3), dFdy(t3));
+        transmitted *= p.transmissionColor * p.transmissionColor;
+        base += p.transmissionWeight * (reflected * reflectance + transmitted);
     }
 
     if (p.clearcoat <= 0.0f) return base;
