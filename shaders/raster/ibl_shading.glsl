@@ -10,7 +10,9 @@
 // [5] Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", sec. 4.9.3 and listing 26: the
 //     dominant direction of the Disney diffuse lobe. (Their specular dominant direction,
 //     listing 22, was measured too: it raised relMAE against the tracer on 6 of 8 opaque presets.)
-// Includers define msTableTexel and include shared/bsdf.glsl first.
+// Includers define msTableTexel and include shared/bsdf.glsl first. PBR_IBL_NO_CLEARCOAT and
+// PBR_IBL_NO_TRANSMISSION leave out those lobes' code for materials without them (llvmpipe
+// executes both sides of a branch; raster/renderer.cpp compiles one program per variant).
 #ifndef PBR_RASTER_IBL_SHADING_GLSL
 #define PBR_RASTER_IBL_SHADING_GLSL
 
@@ -223,8 +225,9 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
 
     // GGX specular [1] and its multiple-scattering lobe [2].
     vec3 dRdx = dFdx(R), dRdy = dFdy(R);
-    vec3 specular = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy) *
-                    (p.specularF0 * dfg.x + dfg.y);
+    // The GGX lobe's radiance, also the transmissive dielectric's reflection (same alphas).
+    vec3 lobe = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy);
+    vec3 specular = lobe * (p.specularF0 * dfg.x + dfg.y);
     // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
     // uniform), so it takes the cosine-weighted irradiance around N.
     if (p.energyCompensation)
@@ -236,13 +239,13 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // solid sphere model [4]. Misses: internal reflections and TIR paths, the real exit
     // geometry of non-spherical models, thickness-dependent blur, and anything behind the model
     // other than the environment.
+#ifndef PBR_IBL_NO_TRANSMISSION
     if (p.transmissionWeight > 0.0f) {
         // The exact Fresnel of lobe_dielectric (as the transmitted weights below, so that a
         // uniform environment gives F + (1 - F) exactly); it ignores roughness, which only
         // matters for rough glass (the Schlick split sum measured 0.240/0.058 here vs 0.208/0.056
         // studio/outdoor).
         float reflectance = F_Dielectric(NoV, p.eta);
-        vec3 reflected = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy);
         // The exit geometry of a sphere [4]: for a convex surface that is locally a sphere
         // centred along -N, the chord from the entry point along r leaves where the normal is
         // N - 2 (N.r) r (independent of the radius), at the same cosine as it entered, so the
@@ -268,9 +271,12 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
             sqr(1.0f - F) * F * footprintLobeRadiance(t2, alpha, dFdx(t2), dFdy(t2)) +
             (1.0f - F) * F * F * footprintLobeRadiance(t3, alpha, dFdx(t3), dFdy(t3));
         transmitted *= p.transmissionColor * p.transmissionColor;
-        base += p.transmissionWeight * (reflected * reflectance + transmitted);
+        base += p.transmissionWeight * (lobe * reflectance + transmitted);
     }
 
+#endif
+
+#ifndef PBR_IBL_NO_CLEARCOAT
     if (p.clearcoat <= 0.0f) return base;
     // Clearcoat: GTR1 read as a spread of GGX lobes (coatLobeRadiance), its albedo from the
     // LUT, and the base attenuated by 1 - clearcoat F_coat(NoV).
@@ -278,6 +284,9 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     vec3 coat = p.clearcoat * coatAlbedo.y *
                 coatLobeRadiance(R, p.clearcoatAlpha, dRdx, dRdy);
     return coat + (1.0f - p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV)) * base;
+#else
+    return base;
+#endif
 }
 
 #endif  // PBR_RASTER_IBL_SHADING_GLSL

@@ -54,8 +54,7 @@ constexpr float kBlurRoughness = 0.5f;
 }  // namespace
 
 Renderer::Renderer(const ibl::LutSettings& lutSettings)
-    : shading_({{GL_VERTEX_SHADER, "raster/mesh.vert"}, {GL_FRAGMENT_SHADER, "raster/pbr.frag"}}),
-      background_({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
+    : background_({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
                    {GL_FRAGMENT_SHADER, "raster/background.frag"}}),
       msTable_(ibl::uploadMsTable()),
       luts_(ibl::computeLutsGpu(lutSettings, msTable_.id())),
@@ -65,14 +64,33 @@ Renderer::Renderer(const ibl::LutSettings& lutSettings)
     background_.use();
     background_.set("uEquirect", static_cast<int>(kEquirect));
     background_.set("uPrefiltered", static_cast<int>(kPrefiltered));
-    shading_.use();
-    shading_.set("uMsTable", static_cast<int>(kMsTable));
-    shading_.set("uDfgLut", static_cast<int>(kDfg));
-    shading_.set("uCoatLut", static_cast<int>(kCoat));
-    shading_.set("uPrefiltered", static_cast<int>(kPrefiltered));
-    shading_.set("uIrradiance", static_cast<int>(kIrradiance));
-    shading_.set("uEquirect", static_cast<int>(kEquirect));
     glUseProgram(0);
+}
+
+const gl::Program& Renderer::shadingProgram(const Material& material) const {
+    // Conservative flags: the shader still tests the BsdfParams weights, so a variant with a
+    // feature compiled in gives the same image when its weight is 0.
+    const bool coat = material.clearcoat > 0.0f;
+    const bool transmission = material.transmission > 0.0f && material.metallic < 1.0f;
+    const size_t index = (coat ? 1u : 0u) | (transmission ? 2u : 0u);
+    std::unique_ptr<gl::Program>& program = shading_[index];
+    if (!program) {
+        std::vector<std::string> defines;
+        if (!coat) defines.push_back("PBR_IBL_NO_CLEARCOAT");
+        if (!transmission) defines.push_back("PBR_IBL_NO_TRANSMISSION");
+        program = std::make_unique<gl::Program>(
+            std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "raster/mesh.vert"},
+                                         {GL_FRAGMENT_SHADER, "raster/pbr.frag"}},
+            defines);
+        program->use();
+        program->set("uMsTable", static_cast<int>(kMsTable));
+        program->set("uDfgLut", static_cast<int>(kDfg));
+        program->set("uCoatLut", static_cast<int>(kCoat));
+        program->set("uPrefiltered", static_cast<int>(kPrefiltered));
+        program->set("uIrradiance", static_cast<int>(kIrradiance));
+        program->set("uEquirect", static_cast<int>(kEquirect));
+    }
+    return *program;
 }
 
 Renderer::~Renderer() = default;
@@ -151,13 +169,14 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    shading_.use();
-    shading_.set("uViewProjection", viewProjection);
-    shading_.set("uEye", frame.eye);
-    shading_.set("uEnergyCompensation", scene.energyCompensation ? 1 : 0);
-    setMaterial(shading_, scene.material);
-    shading_.set("uEnvRotation", rotation);
-    shading_.set("uPrefilteredMaxLod", static_cast<float>(environment_.prefilterLevels - 1));
+    const gl::Program& shading = shadingProgram(scene.material);
+    shading.use();
+    shading.set("uViewProjection", viewProjection);
+    shading.set("uEye", frame.eye);
+    shading.set("uEnergyCompensation", scene.energyCompensation ? 1 : 0);
+    setMaterial(shading, scene.material);
+    shading.set("uEnvRotation", rotation);
+    shading.set("uPrefilteredMaxLod", static_cast<float>(environment_.prefilterLevels - 1));
     glBindTextureUnit(kMsTable, msTable_.id());
     glBindTextureUnit(kDfg, luts_.dfg.id());
     glBindTextureUnit(kCoat, luts_.coat.id());

@@ -7,6 +7,7 @@
 // camera slider only changes uniforms).
 #pragma once
 
+#include <array>
 #include <memory>
 
 #include "core/mesh.h"
@@ -55,7 +56,12 @@ class Renderer {
     GLuint msTableTexture() const { return msTable_.id(); }
 
   private:
-    gl::Program shading_, background_;
+    // The shading pass per material variant (shadingVariant): llvmpipe runs both sides of a
+    // branch, so the clearcoat and transmission code is compiled only into the programs of
+    // materials that have them; built on first use.
+    const gl::Program& shadingProgram(const Material& material) const;
+    mutable std::array<std::unique_ptr<gl::Program>, 4> shading_;
+    gl::Program background_;
     gl::Texture msTable_;
     ibl::GpuLuts luts_;
     std::unique_ptr<ibl::IblBaker> baker_;
