@@ -5,16 +5,20 @@
 // [1] Karis 2013, "Real Shading in Unreal Engine 4": split sum, DFG scale/bias.
 // [2] Kulla & Conty 2017: multiple scattering, albedo F_ms (1 - E(NoV)), near-diffuse angular shape.
 // [3] Walter et al. 2007, "Microfacet Models for Refraction", eq. 14: the reflection Jacobian.
-// [4] Filament "solid sphere" refraction model for the transmitted lookup.
+// [4] The transmitted lookups follow the chords of a sphere (Filament's "solid sphere" idea,
+//     with the exact exit normal and internal reflections).
 // [5] Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", sec. 4.9.3 and listing 26: the
 //     dominant direction of the Disney diffuse lobe. (Their specular dominant direction,
 //     listing 22, was measured too: it raised relMAE against the tracer on 6 of 8 opaque presets.)
-// Includers define msTableTexel and include shared/bsdf.glsl first.
+// Includers define msTableTexel and include shared/bsdf.glsl first. PBR_NO_CLEARCOAT and
+// PBR_NO_TRANSMISSION leave out those lobes' code for materials without them (llvmpipe
+// executes both sides of a branch; raster/renderer.cpp compiles one program per variant).
 #ifndef PBR_RASTER_IBL_SHADING_GLSL
 #define PBR_RASTER_IBL_SHADING_GLSL
 
 uniform samplerCube uPrefiltered;
 uniform samplerCube uIrradiance;  // E(n) / pi
+uniform sampler2D uEquirect;      // the source map at full resolution, with mips
 uniform sampler2D uDfgLut;        // A, B, Burley albedo, HK albedo over (NoV, roughness)
 uniform sampler2D uCoatLut;       // sheen albedo (NoV), clearcoat albedo (NoV, gloss)
 uniform float uPrefilteredMaxLod;
@@ -29,6 +33,31 @@ vec3 envDirection(vec3 d) { return rotateY(d, -uEnvRotation); }
 vec3 prefilteredRadiance(vec3 d, float perceptualRoughness) {
     float lod = sqrt(saturate(perceptualRoughness)) * uPrefilteredMaxLod;
     return textureLod(uPrefiltered, envDirection(d), lod).rgb;
+}
+
+// Footprint and source of the sharp lobes (measured against the tracer, relMAE studio/outdoor):
+// kFootprintScale: the textureGrad footprint per unit GGX alpha (chrome 0.027/0.039 at 1,
+// 0.027/0.041 at 2, 0.022/0.052 at 4); kPixelFootprint scales the pixel's covariance (chrome
+// 0.033/0.064 at 0.5, 0.027/0.041 at 1, 0.025/0.044 at 2, 0.131/0.103 at 4). Below
+// kSharpAlpha.x the taps read the source equirect, above kSharpAlpha.y the prefiltered chain,
+// whose levels 0 and 1 (128^2 and 64^2 faces) blur more than such lobes.
+const float kFootprintScale = 2.0f;
+const float kPixelFootprint = 1.0f;
+const vec2 kSharpAlpha = vec2(0.002f, 0.008f);
+// The source equirect averaged over a round footprint `width` radians across about d, through
+// the equirect's own mips (textureGrad with the mapping's analytic Jacobian, so the u seam and
+// the rows' shrinking azimuth are handled): the map the tracer reads, without the cube's
+// resampling and the mirror level's halved resolution.
+vec3 equirectFootprintRadiance(vec3 d, float width) {
+    vec3 e = envDirection(d);
+    vec3 t1 =
+        normalize(abs(e.y) < 0.999f ? cross(e, vec3(0.0f, 1.0f, 0.0f)) : vec3(1.0f, 0.0f, 0.0f));
+    vec3 t2 = cross(e, t1);
+    float rxz2 = max(e.x * e.x + e.z * e.z, 1e-6f);
+    // d(phi) = (-z dx + x dz) / (x^2 + z^2), d(theta) = -dy / sqrt(x^2 + z^2)  (equirect.glsl).
+    vec2 g1 = vec2((-e.z * t1.x + e.x * t1.z) / (TWO_PI * rxz2), -t1.y / (PI * sqrt(rxz2)));
+    vec2 g2 = vec2((-e.z * t2.x + e.x * t2.z) / (TWO_PI * rxz2), -t2.y / (PI * sqrt(rxz2)));
+    return textureGrad(uEquirect, equirectUvFromDirection(e), g1 * width, g2 * width).rgb;
 }
 vec3 diffuseIrradiance(vec3 n) { return textureLod(uIrradiance, envDirection(n), 0.0f).rgb; }
 
@@ -64,9 +93,11 @@ vec3 diffuseDominantDirection(vec3 N, vec3 V, float NoV, float alpha) {
 // prefiltered level of C's minor axis, at taps along the major axis whose spread adds the rest
 // of the major variance (kLobeTapSpread: against the tracer on studio, 0.2/0.45/0.6/1.0 gave
 // brushed_steel + copper + polished_gold relMAE sums 1.23/0.87/0.81/1.68 at 128 spp).
+// dRdx, dRdy: R's change over the fragment (dFdx, dFdy), whose box footprint joins C.
 const float kLobeTapSpread = 0.6f;
 const int kMaxLobeTaps = 8;
-vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alphaX, float alphaY) {
+vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alphaX, float alphaY,
+                           vec3 dRdx, vec3 dRdy) {
     vec3 R = reflect(-V, N);
     vec3 along = V - N * NoV;
     float len2 = dot(along, along);
@@ -82,6 +113,15 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     float q = mix(NoV, 1.0f, smoothstep(0.3f, 0.5f, sqrt(sqrt(alphaX * alphaY))));
     float cpp = dot(c * c, s2) * q * q;
     float cdp = dot(a * c, s2) * q;
+    // The pixel's footprint: the tracer box-filters each pixel, so R sweeps dRdx, dRdy over it;
+    // a box of width |d| has variance |d|^2 / 12 in L, i.e. |d|^2 / 24 in alpha^2 units of the
+    // half-angle slopes (alpha^2 = 2 slope variance, L = 2 slope).
+    vec3 inPlane0 = normalize(cross(across, R));
+    vec2 px = vec2(dot(dRdx, inPlane0), dot(dRdx, across));
+    vec2 py = vec2(dot(dRdy, inPlane0), dot(dRdy, across));
+    cdd += kPixelFootprint * (px.x * px.x + py.x * py.x) / 24.0f;
+    cpp += kPixelFootprint * (px.y * px.y + py.y * py.y) / 24.0f;
+    cdp += kPixelFootprint * (px.x * px.y + py.x * py.y) / 24.0f;
     float halfTrace = 0.5f * (cdd + cpp);
     float root = sqrt(max(halfTrace * halfTrace - (cdd * cpp - cdp * cdp), 0.0f));
     float major = halfTrace + root, minor = max(halfTrace - root, 0.0f);
@@ -98,13 +138,73 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     int n = int(clamp(ceil(1.5f * spread / max(minorAlpha, 1e-4f)), 2.0f, float(kMaxLobeTaps)));
     float fn = float(n);
     float w = spread * sqrt(3.0f * (fn - 1.0f) / (fn + 1.0f));
-    float minorRoughness = sqrt(minorAlpha);
-    vec3 sum = vec3(0.0f);
-    for (int i = 0; i < n; ++i) {
-        float x = -w + 2.0f * w * float(i) / (fn - 1.0f);
-        sum += prefilteredRadiance(normalize(R + tan(x) * axis), minorRoughness);
+    // The taps' source is chosen once per fragment: one loop in the common case.
+    float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, minorAlpha);
+    vec3 sharp = vec3(0.0f), wide = vec3(0.0f);
+    if (t < 1.0f) {
+        for (int i = 0; i < n; ++i) {
+            float x = -w + 2.0f * w * float(i) / (fn - 1.0f);
+            sharp += equirectFootprintRadiance(normalize(R + tan(x) * axis),
+                                               kFootprintScale * minorAlpha);
+        }
     }
-    return sum / fn;
+    if (t > 0.0f) {
+        float minorRoughness = sqrt(minorAlpha);
+        for (int i = 0; i < n; ++i) {
+            float x = -w + 2.0f * w * float(i) / (fn - 1.0f);
+            wide += prefilteredRadiance(normalize(R + tan(x) * axis), minorRoughness);
+        }
+    }
+    return mix(sharp, wide, t) / fn;
+}
+
+// A round lobe of GGX alpha about d, widened by the footprint of d over the fragment (ddx, ddy;
+// the same variance convention as reflectedLobeRadiance), from the source equirect or the
+// prefiltered chain as reflectedLobeRadiance chooses.
+vec3 footprintLobeRadiance(vec3 d, float alpha, vec3 ddx, vec3 ddy) {
+    float a = sqrt(alpha * alpha + kPixelFootprint * (dot(ddx, ddx) + dot(ddy, ddy)) / 48.0f);
+    float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, a);
+    vec3 sharp = t < 1.0f ? equirectFootprintRadiance(d, kFootprintScale * a) : vec3(0.0f);
+    vec3 wide = t > 0.0f ? prefilteredRadiance(d, sqrt(a)) : vec3(0.0f);
+    return mix(sharp, wide, t);
+}
+
+// The clearcoat's GTR1 lobe (Burley 2012 eq. 4, D ~ 1 / (alpha^2 cos^2 + sin^2)) as GGX lobes:
+// with t = tan(theta_h), 1 / (alpha^2 + t^2) = integral over a > alpha of 2 a / (a^2 + t^2)^2,
+// so D_GTR1 = 2 pi c cos^2(theta_h) * integral D_GGX(a) da / a: GGX lobes spread uniformly in
+// log a from alpha up (the cos^2 cuts them off toward a ~ 1). Half of a gloss-0.95 coat's light
+// lies beyond 11 degrees of R, which one sharp lookup misses and one round lookup at alpha
+// blurs into the peak. The log-a range is split at the midpoints between the sharp lobe
+// (the source equirect) and the prefiltered levels above it (alpha_k = (k/max)^4).
+// kCoatTopLogAlpha: where the log-a range ends, measured (car_paint relMAE studio/outdoor:
+// 0.157/0.096 at log a = -0.7, 0.157/0.088 at -1.5, 0.164/0.083 at -2.5; one round lookup at
+// alpha: 0.187/0.096).
+const float kCoatTopLogAlpha = -1.5f;
+vec3 coatLobeRadiance(vec3 R, float alpha, vec3 dRdx, vec3 dRdy) {
+    float logAlpha = log(alpha);
+    float top = kCoatTopLogAlpha;
+    float span = max(top - logAlpha, 1e-3f);
+    float previous = logAlpha;  // log alpha of the last node
+    float lower = logAlpha;     // where the last node's band starts
+    vec3 sum = vec3(0.0f);
+    // First node: the sharp lobe, one round read of the source over the lobe and the pixel's
+    // mean footprint variance ((|dRdx|^2 + |dRdy|^2) / 2 / 24, as in reflectedLobeRadiance).
+    float sharpAlpha = sqrt(alpha * alpha + (dot(dRdx, dRdx) + dot(dRdy, dRdy)) / 48.0f);
+    vec3 radiancePrevious = equirectFootprintRadiance(R, kFootprintScale * sharpAlpha);
+    int levels = int(uPrefilteredMaxLod + 0.5f);
+    for (int k = 1; k <= levels; ++k) {
+        float levelAlpha = pow(float(k) / uPrefilteredMaxLod, 4.0f);
+        float node = log(levelAlpha);
+        if (node <= previous + 0.5f) continue;
+        float mid = min(0.5f * (previous + node), top);
+        sum += radiancePrevious * max(mid - lower, 0.0f);
+        lower = mid;
+        if (lower >= top) break;  // the rest of the range is empty: no more reads
+        previous = node;
+        radiancePrevious = textureLod(uPrefiltered, envDirection(R), float(k)).rgb;
+    }
+    sum += radiancePrevious * max(top - lower, 0.0f);
+    return sum / span;
 }
 
 vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss) {
@@ -124,8 +224,10 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     vec3 base = (p.diffuseColor * diffuseAlbedo + p.sheenColor * coatLut.x) * irradiance;
 
     // GGX specular [1] and its multiple-scattering lobe [2].
-    vec3 specular = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY) *
-                    (p.specularF0 * dfg.x + dfg.y);
+    vec3 dRdx = dFdx(R), dRdy = dFdy(R);
+    // The GGX lobe's radiance, also the transmissive dielectric's reflection (same alphas).
+    vec3 lobe = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy);
+    vec3 specular = lobe * (p.specularF0 * dfg.x + dfg.y);
     // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
     // uniform), so it takes the cosine-weighted irradiance around N.
     if (p.energyCompensation)
@@ -137,25 +239,54 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // solid sphere model [4]. Misses: internal reflections and TIR paths, the real exit
     // geometry of non-spherical models, thickness-dependent blur, and anything behind the model
     // other than the environment.
+#ifndef PBR_NO_TRANSMISSION
     if (p.transmissionWeight > 0.0f) {
-        float reflectance = dielectricF0(p.eta) * dfg.x + dfg.y;
+        // The exact Fresnel of lobe_dielectric (as the transmitted weights below, so that a
+        // uniform environment gives F + (1 - F) exactly); it ignores roughness, which only
+        // matters for rough glass (the Schlick split sum measured 0.240/0.058 here vs 0.208/0.056
+        // studio/outdoor).
+        float reflectance = F_Dielectric(NoV, p.eta);
+        // The exit geometry of a sphere [4]: for a convex surface that is locally a sphere
+        // centred along -N, the chord from the entry point along r leaves where the normal is
+        // N - 2 (N.r) r (independent of the radius), at the same cosine as it entered, so the
+        // exit never totally reflects and its Fresnel factor equals the entry's. The internal
+        // reflections leave by the next chords likewise: weights (1 - F)^2 F^k for k = 0, 1,
+        // and the rest of the series, (1 - F) F^2, on the third exit, so the paths sum to 1 - F.
+        // Misses: thickness-dependent blur of rough glass, non-spherical exits, anything behind
+        // the model but the environment. Each crossing tints by transmissionColor; the internal
+        // reflections do not (bsdf.glsl).
+        float F = F_Dielectric(NoV, p.eta);
         vec3 r = refract(-V, N, 1.0f / p.eta);
-        float NoR = dot(N, r);
-        vec3 exitNormal = normalize(NoR * r - 0.5f * N);
-        vec3 t = refract(r, exitNormal, p.eta);
-        if (dot(t, t) <= 0.0f) t = r;  // total internal reflection at the modelled exit
-        vec3 transmitted = p.transmissionColor * p.transmissionColor *
-                           prefilteredRadiance(t, roughness) * (1.0f - reflectance);
-        base += p.transmissionWeight * (prefilteredRadiance(R, roughness) * reflectance + transmitted);
+        vec3 exit1 = N - 2.0f * dot(N, r) * r;
+        vec3 t1 = refract(r, -exit1, p.eta);
+        vec3 r2 = reflect(r, exit1);
+        vec3 exit2 = exit1 - 2.0f * dot(exit1, r2) * r2;
+        vec3 t2 = refract(r2, -exit2, p.eta);
+        vec3 r3 = reflect(r2, exit2);
+        vec3 exit3 = exit2 - 2.0f * dot(exit2, r3) * r3;
+        vec3 t3 = refract(r3, -exit3, p.eta);
+        float alpha = sqrt(p.alphaX * p.alphaY);
+        vec3 transmitted =
+            sqr(1.0f - F) * footprintLobeRadiance(t1, alpha, dFdx(t1), dFdy(t1)) +
+            sqr(1.0f - F) * F * footprintLobeRadiance(t2, alpha, dFdx(t2), dFdy(t2)) +
+            (1.0f - F) * F * F * footprintLobeRadiance(t3, alpha, dFdx(t3), dFdy(t3));
+        transmitted *= p.transmissionColor * p.transmissionColor;
+        base += p.transmissionWeight * (lobe * reflectance + transmitted);
     }
 
+#endif
+
+#ifndef PBR_NO_CLEARCOAT
     if (p.clearcoat <= 0.0f) return base;
-    // Clearcoat: a second lookup with the coat's GGX-equivalent roughness sqrt(alpha), its
-    // albedo from the LUT, and the base attenuated by 1 - clearcoat F_coat(NoV).
+    // Clearcoat: GTR1 read as a spread of GGX lobes (coatLobeRadiance), its albedo from the
+    // LUT, and the base attenuated by 1 - clearcoat F_coat(NoV).
     vec2 coatAlbedo = texture(uCoatLut, lutCoord(NoV, clearcoatGloss)).xy;
-    vec3 Rc = reflect(-V, N);
-    vec3 coat = p.clearcoat * coatAlbedo.y * prefilteredRadiance(Rc, sqrt(p.clearcoatAlpha));
+    vec3 coat = p.clearcoat * coatAlbedo.y *
+                coatLobeRadiance(R, p.clearcoatAlpha, dRdx, dRdy);
     return coat + (1.0f - p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV)) * base;
+#else
+    return base;
+#endif
 }
 
 #endif  // PBR_RASTER_IBL_SHADING_GLSL

@@ -154,6 +154,7 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p) const 
     program.set("uCoatLut", static_cast<int>(kCoat));
     program.set("uPrefiltered", static_cast<int>(kPrefiltered));
     program.set("uIrradiance", static_cast<int>(kIrradiance));
+    program.set("uEquirect", static_cast<int>(kEquirect));
     checkBsdfParamsUploaded(program);
     return shadingVariants_.emplace(key, std::move(program)).first->second;
 }
@@ -249,6 +250,7 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     glBindTextureUnit(kCoat, luts_.coat.id());
     glBindTextureUnit(kPrefiltered, environment_.prefiltered.id());
     glBindTextureUnit(kIrradiance, environment_.irradiance.id());
+    glBindTextureUnit(kEquirect, environment_.equirect.id());
     glBindVertexArray(meshVao_.id());
     glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
     glDisable(GL_CULL_FACE);
