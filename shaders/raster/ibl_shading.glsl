@@ -231,7 +231,7 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
     // uniform), so it takes the cosine-weighted irradiance around N.
     if (p.energyCompensation)
-        specular += p.msFresnel * max(1.0f - ggxEss(NoV, p.msRoughness), 0.0f) *
+        specular += p.msFresnel * ggxEnergyLoss(NoV, p.msRoughness) *
                     diffuseIrradiance(N);
     base += p.specularWeight * specular;
 

@@ -50,7 +50,7 @@ const char* const kBsdfParamFields[] = {"model",
                                         "eta",
                                         "energyCompensation",
                                         "msRoughness",
-                                        "msEavg",
+                                        "msEavgLoss",
                                         "msFresnel"};
 
 void setBsdfParams(const gl::Program& program, const shading::BsdfParams& p) {
@@ -70,7 +70,7 @@ void setBsdfParams(const gl::Program& program, const shading::BsdfParams& p) {
     program.set("uParams.eta", p.eta);
     program.set("uParams.energyCompensation", p.energyCompensation ? 1 : 0);
     program.set("uParams.msRoughness", p.msRoughness);
-    program.set("uParams.msEavg", p.msEavg);
+    program.set("uParams.msEavgLoss", p.msEavgLoss);
     program.set("uParams.msFresnel", p.msFresnel);
 }
 
