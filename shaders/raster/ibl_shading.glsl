@@ -68,10 +68,6 @@ vec2 lutCoord(float NoV, float y) {
     return vec2(NoV, (saturate(y) * (n - 1.0f) + 0.5f) / n);
 }
 
-// F0 of the transmissive dielectric's reflection, from its index (Schlick's F0 for the exact
-// Fresnel of lobe_dielectric; the split sum needs a Schlick form).
-float dielectricF0(float eta) { return sqr((eta - 1.0f) / (eta + 1.0f)); }
-
 // N, T, B: world-space shading frame (T along alphaX); V: unit direction toward the eye;
 // clearcoatGloss: the material's, the coat LUT's y axis.
 // Burley's retro-reflection makes the diffuse lobe's weight lean toward V as roughness grows; the
@@ -235,17 +231,15 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
                     diffuseIrradiance(N);
     base += p.specularWeight * specular;
 
-    // Transmission: reflection with the dielectric's F0, and the refracted lookup through a
-    // solid sphere model [4]. Misses: internal reflections and TIR paths, the real exit
-    // geometry of non-spherical models, thickness-dependent blur, and anything behind the model
-    // other than the environment.
+    // Transmission: the dielectric's reflection (the GGX lobe above, with the exact Fresnel) and
+    // the refracted lookups along a sphere's chords [4].
 #ifndef PBR_NO_TRANSMISSION
     if (p.transmissionWeight > 0.0f) {
         // The exact Fresnel of lobe_dielectric (as the transmitted weights below, so that a
         // uniform environment gives F + (1 - F) exactly); it ignores roughness, which only
         // matters for rough glass (the Schlick split sum measured 0.240/0.058 here vs 0.208/0.056
         // studio/outdoor).
-        float reflectance = F_Dielectric(NoV, p.eta);
+        float F = F_Dielectric(NoV, p.eta);
         // The exit geometry of a sphere [4]: for a convex surface that is locally a sphere
         // centred along -N, the chord from the entry point along r leaves where the normal is
         // N - 2 (N.r) r (independent of the radius), at the same cosine as it entered, so the
@@ -255,7 +249,6 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
         // Misses: thickness-dependent blur of rough glass, non-spherical exits, anything behind
         // the model but the environment. Each crossing tints by transmissionColor; the internal
         // reflections do not (bsdf.glsl).
-        float F = F_Dielectric(NoV, p.eta);
         vec3 r = refract(-V, N, 1.0f / p.eta);
         vec3 exit1 = N - 2.0f * dot(N, r) * r;
         vec3 t1 = refract(r, -exit1, p.eta);
@@ -271,7 +264,7 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
             sqr(1.0f - F) * F * footprintLobeRadiance(t2, alpha, dFdx(t2), dFdy(t2)) +
             (1.0f - F) * F * F * footprintLobeRadiance(t3, alpha, dFdx(t3), dFdy(t3));
         transmitted *= p.transmissionColor * p.transmissionColor;
-        base += p.transmissionWeight * (lobe * reflectance + transmitted);
+        base += p.transmissionWeight * (lobe * F + transmitted);
     }
 
 #endif
