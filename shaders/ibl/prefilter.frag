@@ -1,17 +1,17 @@
-// prefilter.frag — one face and mip of the prefiltered specular cube of the split-sum
-// approximation (Karis 2013, "Real Shading in Unreal Engine 4", eq. 4 and listing 2): with the
-// view, normal and reflection taken equal (V = N = R), the radiance is averaged over GGX
-// the lobe D(h) NoL with the shared GGX term (shared/microfacet.glsl). Both paths below are
-// deterministic quadratures rather than importance sampling, so small bright lights neither
-// sparkle nor leak.
+// prefilter.frag — one mip (all six faces in one draw, face_atlas.glsl) of the prefiltered
+// specular cube of the split-sum approximation (Karis 2013, "Real Shading in Unreal Engine 4",
+// eq. 4 and listing 2): with the view, normal and reflection taken equal (V = N = R), the radiance
+// is averaged over GGX the lobe D(h) NoL with the shared GGX term (shared/microfacet.glsl). Both
+// paths below are deterministic quadratures rather than importance sampling, so small bright
+// lights neither sparkle nor leak.
 #include "../shared/bridge.glsl"
 #include "../shared/microfacet.glsl"
 #include "../shared/warp.glsl"
 #include "cube_face.glsl"
+#include "face_atlas.glsl"
 #include "texel_table.glsl"
 
 uniform samplerCube uEnvCube;
-uniform int uFace;
 uniform float uSize;            // this mip's face size
 uniform float uSourceSize;      // uEnvCube's base face size
 uniform float uSourceMaxLod;    // uEnvCube's last mip
@@ -26,7 +26,9 @@ uniform int uExact;
 out vec4 fragColor;
 
 void main() {
-    vec3 N = cubeFaceDirection(uFace, gl_FragCoord.xy / uSize);
+    AtlasTexel atlas = atlasTexel(ivec2(gl_FragCoord.xy), int(uSize));
+    if (atlas.face < 0) discard;
+    vec3 N = cubeFaceDirection(atlas.face, atlasFaceCoords(atlas, uSize));
     if (uPerceptualRoughness <= 0.0f) {
         // The mirror level: the source mip of this level's texel size, no integral.
         fragColor = vec4(textureLod(uEnvCube, N, log2(uSourceSize / uSize)).rgb, 1.0f);

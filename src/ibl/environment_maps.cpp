@@ -34,7 +34,8 @@ gl::Texture cubeTexture(int size, int levels) {
     return texture;
 }
 
-// Draws the full-screen triangle into every face of `cube` at `level` with `program` in use.
+// Draws the full-screen triangle into every face of `cube` at `level` with `program` in use, one
+// draw per face (faces of 256^2 span 16 of llvmpipe's 64x64 tiles, enough for both threads).
 void drawFaces(GLuint fbo, GLuint cube, int level, int size, const gl::Program& program) {
     glViewport(0, 0, size, size);
     program.set("uSize", static_cast<float>(size));
@@ -44,6 +45,58 @@ void drawFaces(GLuint fbo, GLuint cube, int level, int size, const gl::Program& 
         program.set("uFace", face);
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
+}
+
+// llvmpipe bins a draw into 64x64-pixel tiles and gives each of its threads whole tiles, and it
+// cannot overlap draws into different faces (each new attachment ends the scene): one draw per
+// face of <= 64^2 is one tile, so those levels ran on one of the two threads (bench raster
+// measured wall == CPU time). The face atlas holds all six faces of a level for ONE draw
+// (face_atlas.glsl): three faces in each of two tiles below 64^2, the faces side by side from
+// there up (one or more tiles each), so that both threads get an equal share. Each face stays a
+// rectangle whose origin is a multiple of its (power-of-two) size, so llvmpipe's 4x4-pixel
+// blocks shade the same texels together as a draw into the face does (the same lanes leave the
+// texel-run loops together), and one glCopyImageSubData per face moves it into the cube: a raw
+// copy of the RGBA16F texels, so the maps are bit-identical to drawing into the faces.
+constexpr int kRasterTile = 64;  // llvmpipe's TILE_SIZE
+
+struct FaceAtlas {
+    int width = 0, height = 0;
+    GLint origins[12] = {};  // face f's lower-left texel: (origins[2f], origins[2f + 1])
+};
+
+FaceAtlas faceAtlas(int size) {
+    FaceAtlas atlas;
+    int facesPerRow = std::max(1, kRasterTile / size);  // across one tile
+    int facesPerTile = facesPerRow * facesPerRow >= 3 ? 3 : 1;
+    int tileSpan = std::max(size, kRasterTile);
+    for (int face = 0; face < 6; ++face) {
+        int slot = face % facesPerTile;
+        int x = face / facesPerTile * tileSpan + slot % facesPerRow * size;
+        int y = slot / facesPerRow * size;
+        atlas.origins[2 * face] = x;
+        atlas.origins[2 * face + 1] = y;
+        atlas.width = std::max(atlas.width, x + size);
+        atlas.height = std::max(atlas.height, y + size);
+    }
+    return atlas;
+}
+
+// drawFaces through the face atlas, for programs that include face_atlas.glsl.
+void drawFaceAtlas(GLuint fbo, GLuint cube, int level, int size, const gl::Program& program) {
+    FaceAtlas layout = faceAtlas(size);
+    gl::Texture atlas = gl::createTexture(GL_TEXTURE_2D);
+    // The cube's format, so that the copy is the texels a draw into the face would have written.
+    glTextureStorage2D(atlas.id(), 1, GL_RGBA16F, layout.width, layout.height);
+    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, atlas.id(), 0);
+    gl::checkFramebuffer("an environment face atlas");
+    glViewport(0, 0, layout.width, layout.height);
+    program.set("uSize", static_cast<float>(size));
+    glUniform2iv(program.location("uFaceOrigin"), 6, layout.origins);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    for (int face = 0; face < 6; ++face)
+        glCopyImageSubData(atlas.id(), GL_TEXTURE_2D, 0, layout.origins[2 * face],
+                           layout.origins[2 * face + 1], 0, cube, GL_TEXTURE_CUBE_MAP, level, 0, 0,
+                           face, size, size, 1);
 }
 
 // One cube mip as texel_table.frag's two n x 6n tables (RGBA32F: the directions need the
@@ -289,8 +342,8 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
             std::log2(2.0f * halfWidth / static_cast<float>(settings.prefilterGridSize) /
                       (2.0f / static_cast<float>(settings.cubeSize)));
         glBindSampler(0, roughness > 0.0f && !exact && gridLod < -0.5f ? baseLevelSampler : 0);
-        drawFaces(fbo.id(), maps.prefiltered.id(), level,
-                  std::max(1, settings.prefilterSize >> level), prefilter_);
+        drawFaceAtlas(fbo.id(), maps.prefiltered.id(), level,
+                      std::max(1, settings.prefilterSize >> level), prefilter_);
         glBindSampler(0, 0);  // the texel tables of later levels read the mips
         times.prefilter.push_back(clock.lap());
     }
@@ -302,7 +355,7 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     const TexelTable& irradianceTable = tableOfSize(settings.irradianceSourceSize);
     irradiance_.use();
     useTexelTable(irradiance_, irradianceTable);
-    drawFaces(fbo.id(), maps.irradiance.id(), 0, settings.irradianceSize, irradiance_);
+    drawFaceAtlas(fbo.id(), maps.irradiance.id(), 0, settings.irradianceSize, irradiance_);
     times.irradiance = clock.lap();
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -1,6 +1,9 @@
 // environment_maps.h — the per-environment half of split-sum IBL, built on the GPU when an
 // environment is set (never per frame): equirect -> cube with mips, the GGX-prefiltered specular
-// cube mip chain (prefilter.frag) and the diffuse irradiance cube (irradiance.frag).
+// cube mip chain (prefilter.frag) and the diffuse irradiance cube (irradiance.frag). The
+// prefiltered levels and the irradiance draw all six faces in one draw into a 2D face atlas and
+// copy them into the cube: llvmpipe splits a draw into 64x64-pixel tiles and hands whole tiles to
+// its threads, so a face of <= 64^2 drawn alone ran on one of the two threads.
 #pragma once
 
 #include <vector>
