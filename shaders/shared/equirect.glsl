@@ -9,12 +9,6 @@
 
 #include "math.glsl"
 
-FN vec2 equirectUvFromDirection(vec3 d) {
-    float u = 0.5f + atan(d.x, -d.z) / TWO_PI;
-    float v = acos(clamp(d.y, -1.0f, 1.0f)) / PI;
-    return vec2(u, v);
-}
-
 // atan(t) for t in [0, 1]: t P(t^2), P the degree-7 least-squares fit of atan(t) / t at 400
 // Chebyshev nodes (in long double). Max error in float over [0, 1]: 1.4e-7 rad (about 2 ulp of
 // atan(1)), measured on 2e6 points.
@@ -32,7 +26,8 @@ FN float atanUnitInterval(float t) {
 }
 
 // atan2(y, x) in (-pi, pi] from atanUnitInterval by octant folding; 0 at the origin. About 20
-// float operations instead of libm's atan2f (~125 instructions on the path tracer's hot path).
+// float operations instead of libm's atan2f (~125 instructions on the path tracer's hot path),
+// and the same operations on the GPU.
 FN float equirectAtan2(float y, float x) {
     float ax = abs(x);
     float ay = abs(y);
@@ -44,11 +39,13 @@ FN float equirectAtan2(float y, float x) {
     return y < 0.0f ? -a : a;
 }
 
-// equirectUvFromDirection for unit d with equirectAtan2 for both angles, theta = atan2(sqrt(x^2 +
-// z^2), y) instead of acos(y). The path tracer's form; the rasterizer keeps the exact one. Error
-// against the true uv (tests/trace/equirect_fast_test.cpp): u 7.8e-8, v 1.1e-7, where libm's
-// atan2/acos form has u 9.2e-8, v 1.4e-5 (acos near the poles); the two differ by <= 1.2e-7 in u.
-FN vec2 equirectUvFromDirectionFast(vec3 d) {
+// theta = atan2(sqrt(x^2 + z^2), y) rather than acos(y): well conditioned at the poles, where a
+// float y has lost the angle's low bits, and valid for any length of d. Both angles through
+// equirectAtan2, so GLSL and C++ run the same arithmetic instead of two libraries' atan and acos
+// (GLSL bounds neither: llvmpipe's acos was 4.9e-5 off in v). Error against the true uv
+// (tests/trace/equirect_mapping_test.cpp): u 7.8e-8, v 1.1e-7; libm's atan2/acos form had
+// u 9.2e-8, v 1.4e-5.
+FN vec2 equirectUvFromDirection(vec3 d) {
     float u = 0.5f + equirectAtan2(d.x, -d.z) / TWO_PI;
     float v = equirectAtan2(sqrt(d.x * d.x + d.z * d.z), d.y) / PI;
     return vec2(u, v);

@@ -135,7 +135,7 @@ glm::vec3 EnvironmentMap::lookupUv(glm::vec2 uv) const {
 }
 
 glm::vec3 EnvironmentMap::lookup(glm::vec3 direction) const {
-    return lookupUv(shading::equirectUvFromDirectionFast(direction));
+    return lookupUv(shading::equirectUvFromDirection(direction));
 }
 
 EnvironmentSample EnvironmentMap::sample(uint32_t bits, float uAlias, float uX, float uY) const {
@@ -174,12 +174,12 @@ float EnvironmentMap::pdfUv(glm::vec2 uv, float sinTheta) const {
 
 // sin(theta) of a unit direction is sqrt(x^2 + z^2): no sin(v pi) after the uv mapping.
 float EnvironmentMap::pdf(glm::vec3 direction) const {
-    return pdfUv(shading::equirectUvFromDirectionFast(direction),
+    return pdfUv(shading::equirectUvFromDirection(direction),
                  std::sqrt(direction.x * direction.x + direction.z * direction.z));
 }
 
 EnvironmentLookup EnvironmentMap::lookupWithPdf(glm::vec3 direction) const {
-    glm::vec2 uv = shading::equirectUvFromDirectionFast(direction);
+    glm::vec2 uv = shading::equirectUvFromDirection(direction);
     float sinTheta = std::sqrt(direction.x * direction.x + direction.z * direction.z);
     return EnvironmentLookup{lookupUv(uv), pdfUv(uv, sinTheta)};
 }

@@ -14,9 +14,7 @@
 // with Walker's alias method (Vose 1991), then the position inside the texel uniformly.
 // Density per solid angle: pdf = pdf_uv / (2 pi^2 sin(theta)) (equirectSolidAngleDensity).
 //
-// Directions map to uv with equirectUvFromDirectionFast (equirect.glsl: polynomial atan2 for
-// both angles), which differs from the rasterizer's equirectUvFromDirection by at most 1.2e-7
-// in u (two ulps) and is nearer the true v than acos (tests/trace/equirect_fast_test.cpp).
+// Directions map to uv with the rasterizer's equirectUvFromDirection (equirect.glsl).
 //
 // All directions here are in the map's own frame; the integrator applies the scene's rotation
 // (rotateY of shared equirect.glsl).

@@ -188,9 +188,10 @@ TEST(Parity, SharedSourcesAgreeOnGpuAndCpu) {
     // 1e-4 compared absolutely (so 1e-8 there: the BSDF spans 1e-8 .. 1e5, and a relative
     // measure of a value that is zero up to rounding means nothing), plus twice the value's own
     // change under the 1e-6 rad perturbation. Without that last term the measured worst cases
-    // were ill-conditioned inputs only: acos near 1 (equirect v, 2.3e-4), atan2 at its branch
-    // cut (u, 3e-4), the dielectric near its half-vector singularity (2.2e-2); with it, every
-    // output's worst ratio is printed below and must be <= 1.
+    // were ill-conditioned inputs only: the dielectric near its half-vector singularity (2.2e-2);
+    // with it, every output's worst ratio is printed below and must be <= 1. (The equirect u, v
+    // are bit-identical since equirect.glsl's own polynomial atan2 replaced GLSL's atan and
+    // acos, which llvmpipe ran 4.9e-5 off in v.)
     const double floor = 1e-4;
     int nonzero = 0;
     for (int t = 0; t < 4; ++t)
@@ -208,11 +209,6 @@ TEST(Parity, SharedSourcesAgreeOnGpuAndCpu) {
                 double diff = std::abs(got - ref);
                 double tolerance = 1e-4 * std::max(std::abs(ref), floor) + 2.0 * sensitivity;
                 if (t == 0) tolerance += std::abs(ref) * ggxRoundingBound(in, k);
-                // equirect v = acos(y) / pi: GLSL gives acos no precision bound of its own
-                // (4.50 sec. 4.7.1: "inherited from atan", 4096 ulp); llvmpipe's v is off by up
-                // to 4.9e-5 absolute (measured; 1.5e-4 rad), on 15% of the inputs. 1e-4 absolute
-                // is 0.05 texel rows of a 1k x 512 map.
-                if (t == 2 && c == 3) tolerance = std::max(tolerance, 1e-4);
                 worstPlain = std::max(worstPlain, diff / std::max(std::abs(ref), floor));
                 if (diff > tolerance) ++outliers;
                 if (diff / tolerance > worst) {

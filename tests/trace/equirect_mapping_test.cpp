@@ -1,6 +1,7 @@
-// The path tracer's direction -> equirect uv mapping (equirectUvFromDirectionFast, polynomial
-// atan2) against the exact one that the rasterizer uses (equirectUvFromDirection, libm atan2 and
-// acos): the two must address the same point of the map to well below a texel.
+// The shared direction -> equirect uv mapping (equirectUvFromDirection, polynomial atan2 for both
+// angles; used by the rasterizer's stages and the path tracer alike) against the true uv in
+// double, and against the float libm atan2/acos form it replaced: it must address the same point
+// of the map to well below a texel.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -18,7 +19,7 @@ glm::vec3 uniformSphere(float u1, float u2) {
     return glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
 }
 
-TEST(EquirectFast, Atan2MatchesLibmToFloatPrecision) {
+TEST(EquirectMapping, Atan2MatchesLibmToFloatPrecision) {
     Pcg32 rng(7);
     double maxError = 0.0;
     for (int i = 0; i < 1000000; ++i) {
@@ -39,7 +40,7 @@ TEST(EquirectFast, Atan2MatchesLibmToFloatPrecision) {
     EXPECT_NEAR(shading::equirectAtan2(-1.0f, -1.0f), -0.75f * shading::PI, 3e-7f);
 }
 
-TEST(EquirectFast, UvAgreesWithTheRasterizersMapping) {
+TEST(EquirectMapping, UvIsWithinFloatPrecisionOfTheTrueUv) {
     // Both mappings against the exact uv of the same float direction, in double: theta from
     // atan2(sqrt(x^2 + z^2), y), which has no ill-conditioning anywhere.
     Pcg32 rng(11);
@@ -53,8 +54,9 @@ TEST(EquirectFast, UvAgreesWithTheRasterizersMapping) {
         double x = d.x, y = d.y, z = d.z;
         double u = 0.5 + std::atan2(x, -z) / (2.0 * M_PI);
         double v = std::atan2(std::sqrt(x * x + z * z), y) / M_PI;
-        glm::vec2 exact = shading::equirectUvFromDirection(d);
-        glm::vec2 fast = shading::equirectUvFromDirectionFast(d);
+        glm::vec2 exact(0.5f + std::atan2(d.x, -d.z) / shading::TWO_PI,
+                        std::acos(glm::clamp(d.y, -1.0f, 1.0f)) / shading::PI);  // libm, float
+        glm::vec2 fast = shading::equirectUvFromDirection(d);
         fastU = std::max(fastU, seamDistance(fast.x, u));
         fastV = std::max(fastV, std::abs(fast.y - v));
         exactU = std::max(exactU, seamDistance(exact.x, u));
@@ -62,12 +64,12 @@ TEST(EquirectFast, UvAgreesWithTheRasterizersMapping) {
         differenceU = std::max(differenceU, seamDistance(fast.x, exact.x));
     }
     std::printf(
-        "equirect uv error, fast: u %.3g v %.3g; exact (libm): u %.3g v %.3g; fast - exact u "
-        "%.3g\n",
+        "equirect uv error, shared: u %.3g v %.3g; libm atan2/acos: u %.3g v %.3g; shared - libm "
+        "u %.3g\n",
         fastU, fastV, exactU, exactV, differenceU);
-    // Measured: fast u 7.8e-8, v 1.1e-7; libm u 9.2e-8, v 1.4e-5 (acos(y) near the poles, where
-    // the float y has lost the angle's low bits); fast - libm in u 1.2e-7 (two ulps of u in
-    // [0.5, 1)). So the fast form is as close to the true uv as the libm one in u and closer in
+    // Measured: shared u 7.8e-8, v 1.1e-7; libm u 9.2e-8, v 1.4e-5 (acos(y) near the poles, where
+    // the float y has lost the angle's low bits); shared - libm in u 1.2e-7 (two ulps of u in
+    // [0.5, 1)). So the shared form is as close to the true uv as the libm one in u and closer in
     // v: at most 1/4000 of a texel of a 2048 x 1024 map either way. Bounds: 2x the measured.
     EXPECT_LT(fastU, 1.6e-7);
     EXPECT_LT(fastV, 2.2e-7);
