@@ -251,8 +251,10 @@ void run(const BenchOptions& o) {
         "| IBL precompute, %dx%d environment (cube, prefilter, irradiance) | %.0f ms | <= "
         "200 ms | %d |\n",
         env.width, env.height, median(bake), o.runs);
-    std::printf("| Renderer construction (programs + DFG/sheen/coat LUTs) | %.0f ms | - | 1 |\n",
-                constructMs);
+    std::printf(
+        "| Renderer construction (LUT upload; shading programs are built on first draw) | %.0f ms "
+        "| - | 1 |\n",
+        constructMs);
     std::printf("| frame: draw() at %dx%d, 4x MSAA, sphere | %.1f ms | <= 33 ms | %d |\n", width,
                 height, median(frames), o.frames);
 
