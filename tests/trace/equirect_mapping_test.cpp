@@ -8,16 +8,10 @@
 
 #include "core/rng.h"
 #include "core/shading.h"
+#include "trace_test_util.h"
 
 namespace pbr::test {
 namespace {
-
-glm::vec3 uniformSphere(float u1, float u2) {
-    float z = 1.0f - 2.0f * u1;
-    float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
-    float phi = shading::TWO_PI * u2;
-    return glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
-}
 
 TEST(EquirectMapping, Atan2MatchesLibmToFloatPrecision) {
     Pcg32 rng(7);

@@ -1,5 +1,6 @@
 #include "trace_test_util.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/shading.h"
@@ -29,6 +30,13 @@ Image sunSkyEnvironment() {
         // A ~6 degree disc 50x brighter than the sky.
         return glm::dot(d, sun) > 0.9945f ? glm::vec3(50.0f) : sky;
     });
+}
+
+glm::vec3 uniformSphere(float u1, float u2) {
+    float z = 1.0f - 2.0f * u1;
+    float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+    float phi = shading::TWO_PI * u2;
+    return glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
 }
 
 Mesh uvSphereMesh(int segments, int rings) {

@@ -21,6 +21,9 @@ Image constantEnvironment(float value);
 // A sky gradient with a small bright "sun": the glossy-material scene of the estimator tests.
 Image sunSkyEnvironment();
 
+// A direction uniform on the unit sphere from two uniform numbers in [0, 1) (z = 1 - 2 u1).
+glm::vec3 uniformSphere(float u1, float u2);
+
 // The unit UV sphere as a mesh: normals = positions, tangents along increasing u (azimuth).
 Mesh uvSphereMesh(int segments, int rings);
 
