@@ -14,14 +14,9 @@ static_assert(sizeof(kBuiltinTexels) / sizeof(kBuiltinTexels[0]) ==
               2 * kBuiltinSize * kBuiltinSize);
 
 gl::Texture uploadTable(const std::vector<glm::vec4>& texels, int size) {
-    gl::Texture texture = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(texture.id(), 1, GL_RGBA32F, size, size);
+    gl::Texture texture = createLutTexture(size);
     // Row j of the table (roughness j / (size - 1)) is texel row j, as lut.frag writes it.
     glTextureSubImage2D(texture.id(), 0, 0, 0, size, size, GL_RGBA, GL_FLOAT, texels.data());
-    glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     return texture;
 }
 

@@ -3,9 +3,7 @@
 
 namespace pbr::ibl {
 
-namespace {
-
-gl::Texture lutTexture(int size) {
+gl::Texture createLutTexture(int size) {
     gl::Texture texture = gl::createTexture(GL_TEXTURE_2D);
     glTextureStorage2D(texture.id(), 1, GL_RGBA32F, size, size);
     glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -15,13 +13,11 @@ gl::Texture lutTexture(int size) {
     return texture;
 }
 
-}  // namespace
-
 GpuLuts computeLutsGpu(const LutSettings& settings, GLuint msTable) {
     GpuLuts luts;
     luts.size = settings.size;
-    luts.dfg = lutTexture(settings.size);
-    luts.coat = lutTexture(settings.size);
+    luts.dfg = createLutTexture(settings.size);
+    luts.coat = createLutTexture(settings.size);
     gl::Program program(
         {{GL_VERTEX_SHADER, "ibl/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "ibl/lut.frag"}});
     gl::Framebuffer fbo = gl::createFramebuffer();

@@ -35,6 +35,9 @@ struct GpuLuts {
     gl::Texture coat;  // RGBA32F, linear filtering, clamp to edge
 };
 
+// An empty size x size table texture as every LUT is sampled (RGBA32F, linear, clamp to edge).
+gl::Texture createLutTexture(int size);
+
 // Needs a current context; `msTable` is the texture of ms_texture.h (energy.glsl's hook).
 GpuLuts computeLutsGpu(const LutSettings& settings, GLuint msTable);
 
