@@ -4,15 +4,12 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <future>
 #include <string>
-#include <utility>
 
 #include "cli/command.h"
 #include "cli/scene_options.h"
 #include "core/error.h"
 #include "core/scene.h"
-#include "image/environment.h"
 #include "image/image_io.h"
 #include "raster/renderer.h"
 
@@ -57,27 +54,10 @@ void run(const RenderOptions& o) {
     Scene scene = o.scene.build();
     raster::RenderSettings settings;
     settings.supersample = o.supersample;
-    // raster::renderRaster's steps, one by one so that --stage-times can time them.
     StageTimes times;
-    // The inputs load on a second thread while this one creates the context (llvmpipe's
-    // libraries take as long to load as the files); a bad file still fails before any GL work.
-    std::future<std::pair<Mesh, Image>> inputs = std::async(std::launch::async, [&scene] {
-        return std::pair<Mesh, Image>(loadModel(scene.model), loadEnvironment(scene.environment));
-    });
-    std::unique_ptr<gl::Context> context = gl::createHeadlessContext(backend);
-    times.lap("context");
-    auto [mesh, environment] = inputs.get();
-    times.lap("load");
-    raster::Renderer renderer;
-    // Finishing each step costs llvmpipe the overlap of consecutive passes: only when timed.
-    if (o.stageTimes) glFinish();
-    times.lap("renderer");
-    renderer.setEnvironment(environment);
-    if (o.stageTimes) glFinish();
-    times.lap("ibl");
-    renderer.setModel(mesh);
-    Image image = renderer.render(scene, settings);
-    times.lap("frame");
+    raster::StageHook lap;
+    if (o.stageTimes) lap = [&times](const char* stage) { times.lap(stage); };
+    Image image = raster::renderRaster(scene, backend, settings, lap);
     saveRender(image, out, scene.view);
     times.lap("save");
     if (o.stageTimes) std::fprintf(stderr, "stage ms:%s\n", times.text().c_str());

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <iterator>
 #include <string>
+#include <utility>
 
 #include "core/camera.h"
 #include "core/error.h"
@@ -344,15 +346,32 @@ Image Renderer::render(const Scene& scene, const RenderSettings& settings) {
     return image;
 }
 
-Image renderRaster(const Scene& scene, gl::Backend backend, const RenderSettings& settings) {
-    // Load the inputs first: a bad file fails before any GL work.
-    Mesh mesh = loadModel(scene.model);
-    Image environment = loadEnvironment(scene.environment);
+Image renderRaster(const Scene& scene, gl::Backend backend, const RenderSettings& settings,
+                   const StageHook& onStage) {
+    auto stage = [&onStage](const char* name, bool gl) {
+        if (!onStage) return;
+        // Finishing each step costs llvmpipe the overlap of consecutive passes: only when timed.
+        if (gl) glFinish();
+        onStage(name);
+    };
+    // The inputs load on a second thread while this one creates the context (llvmpipe's
+    // libraries take as long to load as the files); a bad file is refused before any GL work
+    // is done with it, and before anything is written.
+    std::future<std::pair<Mesh, Image>> inputs = std::async(std::launch::async, [&scene] {
+        return std::pair<Mesh, Image>(loadModel(scene.model), loadEnvironment(scene.environment));
+    });
     std::unique_ptr<gl::Context> context = gl::createHeadlessContext(backend);
+    stage("context", false);
+    auto [mesh, environment] = inputs.get();
+    stage("load", false);
     Renderer renderer;
+    stage("renderer", true);
     renderer.setEnvironment(environment);
+    stage("ibl", true);
     renderer.setModel(mesh);
-    return renderer.render(scene, settings);
+    Image image = renderer.render(scene, settings);
+    stage("frame", false);
+    return image;
 }
 
 }  // namespace pbr::raster

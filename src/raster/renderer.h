@@ -8,6 +8,7 @@
 // another specialisation of the shading program, compiled once on first use).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -83,9 +84,14 @@ class Renderer {
     std::unique_ptr<Target> target_;
 };
 
+// Called by renderRaster after each of its steps ("context", "load", "renderer", "ibl", "frame")
+// with the step's name; when one is given, the GL steps are finished (glFinish) before it is
+// called, so that a timer sees each step's own work.
+using StageHook = std::function<void(const char* stage)>;
+
 // One shot: a headless context of `backend`, the scene's model and environment loaded
 // (pbr::loadModel, pbr::loadEnvironment), one render. Throws pbr::Error on bad input.
 Image renderRaster(const Scene& scene, gl::Backend backend = gl::Backend::OSMesa,
-                   const RenderSettings& settings = {});
+                   const RenderSettings& settings = {}, const StageHook& onStage = {});
 
 }  // namespace pbr::raster
