@@ -6,7 +6,7 @@ target_link_libraries(pbr_reference_set PUBLIC pbr_raster pbr_diff pbr_image)
 target_compile_options(pbr_reference_set PRIVATE ${PBR_SHARED_WARNINGS})
 
 add_executable(pbr_reference reference_main.cpp)
-target_link_libraries(pbr_reference PRIVATE pbr_reference_set pbr_trace)
+target_link_libraries(pbr_reference PRIVATE pbr_reference_set pbr_trace CLI11::CLI11)
 target_compile_options(pbr_reference PRIVATE ${PBR_SHARED_WARNINGS})
 
 add_executable(reference_tests reference_test.cpp)

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -40,38 +41,25 @@ struct Args {
     std::vector<std::string> names;
 };
 
-int parseInt(const std::string& text, const std::string& what) {
-    char* end = nullptr;
-    long v = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || v < 0 || v > (1 << 24))
-        throw Error(what + ": '" + text + "' is not a count");
-    return static_cast<int>(v);
-}
-
+// The usage at the top of this file, through CLI11 (as pbrview's own commands): MODE, options,
+// then PRESET_ENV names or PRESET ENV.
 Args parseArgs(int argc, char** argv) {
-    if (argc < 2) throw Error("usage: pbr_reference regenerate|table|noise|budgets ...");
     Args a;
-    a.mode = argv[1];
-    for (int i = 2; i < argc; ++i) {
-        std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw Error(arg + " needs a value");
-            return argv[++i];
-        };
-        if (arg == "--refs")
-            a.refs = value();
-        else if (arg == "--budgets")
-            a.budgets = value();
-        else if (arg == "--markdown")
-            a.markdown = value();
-        else if (arg == "--spp")
-            a.spp = parseInt(value(), "--spp");
-        else if (arg == "--threads")
-            a.threads = parseInt(value(), "--threads");
-        else if (arg.rfind("--", 0) == 0)
-            throw Error("unknown option " + arg);
-        else
-            a.names.push_back(arg);
+    CLI::App app("pbr_reference: the raster-against-reference set (tests/reference/README.md)");
+    app.add_option("mode", a.mode, "regenerate | table | noise | budgets")->required();
+    app.add_option("names", a.names, "PRESET_ENV... (regenerate) or PRESET ENV (noise)");
+    app.add_option("--refs", a.refs, "folder of the reference EXRs");
+    app.add_option("--budgets", a.budgets, "budgets.json to check the table against");
+    app.add_option("--markdown", a.markdown, "file the table (or the budgets) is written to");
+    app.add_option("--spp", a.spp, "samples per pixel")->check(CLI::Range(0, 1 << 24));
+    app.add_option("--threads", a.threads, "threads (0: all cores)")->check(CLI::Range(0, 1 << 24));
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::fputs(app.help().c_str(), stdout);
+        std::exit(0);
+    } catch (const CLI::ParseError& e) {
+        throw Error(std::string(e.what()) + " (modes: regenerate, table, noise, budgets)");
     }
     return a;
 }

@@ -3,7 +3,7 @@
 # under ${CMAKE_CURRENT_BINARY_DIR}/report/ and prints its path. The suite never writes goldens:
 # re-baseline on purpose with `cmake --build BUILD --target regression_rebaseline` (README.md).
 add_executable(pbr_regression regression_main.cpp regression_scenes.cpp regression_report.cpp)
-target_link_libraries(pbr_regression PRIVATE pbr_raster pbr_diff pbr_image)
+target_link_libraries(pbr_regression PRIVATE pbr_raster pbr_diff pbr_image CLI11::CLI11)
 target_compile_options(pbr_regression PRIVATE ${PBR_SHARED_WARNINGS})
 
 set(regression_scenes "${CMAKE_CURRENT_SOURCE_DIR}/scenes.json")

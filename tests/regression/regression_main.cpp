@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "core/error.h"
 #include "core/material_io.h"
 #include "diff/diff_metrics.h"
@@ -40,32 +42,28 @@ struct Args {
     std::vector<std::string> names, sets;
 };
 
+// The usage at the top of this file, through CLI11 (as pbrview's own commands).
 Args parseArgs(int argc, char** argv) {
     Args a;
-    if (argc < 2) throw Error("usage: pbr_regression check|rebaseline|measure --scenes F ...");
-    a.mode = argv[1];
-    for (int i = 2; i < argc; ++i) {
-        std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw Error(arg + " needs a value");
-            return argv[++i];
-        };
-        if (arg == "--scenes")
-            a.scenes = value();
-        else if (arg == "--golden")
-            a.golden = value();
-        else if (arg == "--work")
-            a.work = value();
-        else if (arg == "--report")
-            a.report = value();
-        else if (arg == "--set")
-            a.sets.push_back(value());
-        else if (arg.rfind("--", 0) == 0)
-            throw Error("unknown option " + arg);
-        else
-            a.names.push_back(arg);
+    CLI::App app("pbr_regression: the image-regression driver (tests/regression/README.md)");
+    app.add_option("mode", a.mode, "check | rebaseline | measure | sensitivity | lint")->required();
+    app.add_option("names", a.names, "scene names (all scenes when none is given)");
+    app.add_option("--scenes", a.scenes, "the scene list (scenes.json)")->required();
+    app.add_option("--golden", a.golden, "folder of the golden PNGs")->required();
+    app.add_option("--work", a.work, "folder for the actual images");
+    app.add_option("--report", a.report, "folder of the HTML report");
+    // One value per --set, so that a scene name after it stays a name.
+    app.add_option("--set", a.sets, "material perturbation key=value (repeatable)")
+        ->allow_extra_args(false);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::fputs(app.help().c_str(), stdout);
+        std::exit(0);
+    } catch (const CLI::ParseError& e) {
+        throw Error(std::string(e.what()) +
+                    " (modes: check, rebaseline, measure, sensitivity, lint)");
     }
-    if (a.scenes.empty() || a.golden.empty()) throw Error("--scenes and --golden are required");
     return a;
 }
 
