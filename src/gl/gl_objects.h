@@ -1,5 +1,5 @@
 // gl_objects.h — move-only owners of GL object names (textures, framebuffers, buffers, vertex
-// arrays), so that every early return and exception releases what it made.
+// arrays, samplers), so that every early return and exception releases what it made.
 #pragma once
 
 #include <utility>
@@ -51,6 +51,9 @@ inline void deleteBuffer(GLuint id) {
 inline void deleteVertexArray(GLuint id) {
     glDeleteVertexArrays(1, &id);
 }
+inline void deleteSampler(GLuint id) {
+    glDeleteSamplers(1, &id);
+}
 }  // namespace detail
 
 using Texture = Handle<detail::deleteTexture>;
@@ -58,6 +61,7 @@ using Framebuffer = Handle<detail::deleteFramebuffer>;
 using Renderbuffer = Handle<detail::deleteRenderbuffer>;
 using Buffer = Handle<detail::deleteBuffer>;
 using VertexArray = Handle<detail::deleteVertexArray>;
+using Sampler = Handle<detail::deleteSampler>;
 
 // glCreate* (direct state access, GL 4.5) wrapped to return an owner.
 inline Texture createTexture(GLenum target) {
@@ -74,6 +78,11 @@ inline Renderbuffer createRenderbuffer() {
     GLuint id = 0;
     glCreateRenderbuffers(1, &id);
     return Renderbuffer(id);
+}
+inline Sampler createSampler() {
+    GLuint id = 0;
+    glCreateSamplers(1, &id);
+    return Sampler(id);
 }
 inline Buffer createBuffer() {
     GLuint id = 0;

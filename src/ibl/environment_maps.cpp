@@ -315,12 +315,11 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     prefilter_.set("uGridSize", settings.prefilterGridSize);
     // Narrow lobes whose grid is finer than a base texel read lod 0 (prefilter.frag clamps): a
     // sampler without mips then gives the same texels without llvmpipe's mip-selection work.
-    GLuint baseLevelSampler = 0;
-    glCreateSamplers(1, &baseLevelSampler);
-    glSamplerParameteri(baseLevelSampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glSamplerParameteri(baseLevelSampler, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glSamplerParameteri(baseLevelSampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glSamplerParameteri(baseLevelSampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl::Sampler baseLevelSampler = gl::createSampler();
+    glSamplerParameteri(baseLevelSampler.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glSamplerParameteri(baseLevelSampler.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(baseLevelSampler.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(baseLevelSampler.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     for (int level = 0; level < maps.prefilterLevels; ++level) {
         float roughness = prefilterLevelRoughness(level, maps.prefilterLevels);
         prefilter_.set("uPerceptualRoughness", roughness);
@@ -341,14 +340,12 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
         float gridLod =
             std::log2(2.0f * halfWidth / static_cast<float>(settings.prefilterGridSize) /
                       (2.0f / static_cast<float>(settings.cubeSize)));
-        glBindSampler(0, roughness > 0.0f && !exact && gridLod < -0.5f ? baseLevelSampler : 0);
+        glBindSampler(0, roughness > 0.0f && !exact && gridLod < -0.5f ? baseLevelSampler.id() : 0);
         drawFaceAtlas(fbo.id(), maps.prefiltered.id(), level,
                       std::max(1, settings.prefilterSize >> level), prefilter_);
         glBindSampler(0, 0);  // the texel tables of later levels read the mips
         times.prefilter.push_back(clock.lap());
     }
-
-    glDeleteSamplers(1, &baseLevelSampler);
 
     // 3. Irradiance / pi.
     maps.irradiance = cubeTexture(settings.irradianceSize, 1);
