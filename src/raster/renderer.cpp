@@ -272,8 +272,7 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
         background.set("uInverseViewProjection", glm::inverse(viewProjection));
         background.set("uViewport",
                        glm::vec2(static_cast<float>(width), static_cast<float>(height)));
-        background.set("uEye", frame.eye);
-        glBindTextureUnit(kEquirect, environment_.equirect.id());
+        background.set("uEye", frame.eye);  // uEquirect: bound for the shading pass above
         glBindVertexArray(emptyVao_.id());
         glDrawArrays(GL_TRIANGLES, 0, 3);
         glDepthRange(0.0, 1.0);
