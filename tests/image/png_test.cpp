@@ -1,7 +1,10 @@
 // PNG: the sRGB decode goes through the shared color.glsl, writes round-trip, bad files fail.
+#include <stb_image.h>
 #include <stb_image_write.h>
 
 #include <cmath>
+#include <memory>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -71,6 +74,53 @@ TEST(Png, SaveThenLoadRoundTripsWithinQuantisation) {
     // Measured: max 0.00196 (half a code is 0.00196); bound at half a code plus float slack.
     EXPECT_LE(worst, 0.5f / 255.0f + 1e-5f);
     EXPECT_LE(worstAlpha, 0.5f / 255.0f + 1e-6f);
+}
+
+// The encoder (zlib deflate, "Up" filter: stb_impl.cpp) is lossless: a file decodes to exactly
+// the codes it was given. Random codes, flat runs and gradients, an odd width (rows that are not
+// a multiple of any block) and 513 x 131 = 0.27 MB of pixels, so that deflate emits several
+// blocks.
+TEST(Png, SavedFileDecodesToExactlyTheEncodedCodes) {
+    TempDir dir;
+    const int width = 513, height = 131;
+    std::vector<unsigned char> codes(static_cast<size_t>(width) * height * 4);
+    std::mt19937 rng(7);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            for (int c = 0; c < 4; ++c) {
+                size_t i = (static_cast<size_t>(y) * width + x) * 4 + c;
+                if (y < 40)
+                    codes[i] = static_cast<unsigned char>(rng() & 255u);  // noise
+                else if (y < 80)
+                    codes[i] = static_cast<unsigned char>((x + 3 * y + 50 * c) & 255);  // ramps
+                else
+                    codes[i] = static_cast<unsigned char>(c == 3 ? 255 : 17 * c);  // flat
+            }
+    // Pixels that the linear tone map and the sRGB encode turn back into those codes.
+    Image image(width, height);
+    for (size_t k = 0; k < image.pixels.size(); ++k)
+        image.pixels[k] =
+            glm::vec4(shading::srgbDecode(codes[4 * k] / 255.0f),
+                      shading::srgbDecode(codes[4 * k + 1] / 255.0f),
+                      shading::srgbDecode(codes[4 * k + 2] / 255.0f), codes[4 * k + 3] / 255.0f);
+    auto path = dir / "codes.png";
+    savePng(image, path, 0.0f, shading::TONEMAP_LINEAR);
+    std::vector<unsigned char> file = test::readBytes(path);
+    int w = 0, h = 0, channels = 0;
+    std::unique_ptr<unsigned char, void (*)(void*)> decoded(
+        stbi_load_from_memory(file.data(), static_cast<int>(file.size()), &w, &h, &channels, 4),
+        stbi_image_free);
+    ASSERT_TRUE(decoded);
+    ASSERT_EQ(w, width);
+    ASSERT_EQ(h, height);
+    size_t mismatches = 0;
+    for (size_t i = 0; i < codes.size(); ++i) mismatches += decoded.get()[i] != codes[i];
+    EXPECT_EQ(mismatches, 0u);
+    // And through pbrview's own loader: the same linear values it was given.
+    Image back = loadImage(path);
+    size_t differ = 0;
+    for (size_t k = 0; k < image.pixels.size(); ++k) differ += back.pixels[k] != image.pixels[k];
+    EXPECT_EQ(differ, 0u);
 }
 
 TEST(Png, SaveAppliesExposureAndToneMapFromSharedCode) {
