@@ -43,6 +43,7 @@ struct CompareOptions {
     int threads = 0;
     double fail = 0.0, warn = 0.0;
     bool json = false;
+    bool noCache = false;
 };
 
 void run(const CompareOptions& o, bool failSet, bool warnSet) {
@@ -56,6 +57,7 @@ void run(const CompareOptions& o, bool failSet, bool warnSet) {
 
     raster::RenderSettings rasterSettings;
     rasterSettings.supersample = o.supersample;
+    rasterSettings.iblCache = !o.noCache;
     Image raster = raster::renderRaster(scene, backend, rasterSettings);
     trace::TraceOptions traceOptions;
     traceOptions.spp = o.spp;
@@ -125,6 +127,7 @@ void setup(CLI::App& app) {
         ->check(CLI::Range(1, 4));
     CLI::Option* fail = cmd->add_option("--fail", options->fail, "exit 2 when relMAE > T");
     CLI::Option* warn = cmd->add_option("--warn", options->warn, "exit 1 when relMAE > T");
+    cmd->add_flag("--no-cache", options->noCache, kNoCacheHelp);
     cmd->add_flag("--json", options->json, "print one JSON object (pbrview diff's keys + paths)");
     cmd->callback([options, fail, warn] { run(*options, fail->count() > 0, warn->count() > 0); });
 }

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +12,7 @@
 #include "core/ms_table.h"
 #include "gl/context.h"
 #include "ibl/environment_maps.h"
+#include "ibl/ibl_cache.h"
 #include "ibl/irradiance_sh.h"
 #include "ibl/luts.h"
 #include "ibl/ms_texture.h"
@@ -55,7 +57,8 @@ Image channels(const Image& image, glm::bvec3 keep, glm::ivec3 source) {
     return out;
 }
 
-void run(const std::string& envName, const std::string& outDir, const std::string& backendName) {
+void run(const std::string& envName, const std::string& outDir, const std::string& backendName,
+         bool noCache) {
     gl::Backend backend = gl::parseBackend(backendName);
     Image equirect = loadEnvironment(envName);
     std::filesystem::path dir(outDir);
@@ -68,9 +71,15 @@ void run(const std::string& envName, const std::string& outDir, const std::strin
     gl::Texture msTexture = ibl::uploadMsTable();
     ibl::LutSettings lutSettings;
     ibl::GpuLuts luts = ibl::makeLuts(lutSettings, msTexture.id());
-    ibl::IblBaker baker;
+    std::unique_ptr<ibl::IblBaker> baker;
+    auto makeBaker = [&baker]() -> const ibl::IblBaker& {
+        baker = std::make_unique<ibl::IblBaker>();
+        return *baker;
+    };
     ibl::IblSettings settings;
-    ibl::EnvironmentMaps maps = baker.bake(equirect, settings);
+    ibl::EnvironmentMaps maps =
+        ibl::bakeThroughCache(noCache ? ibl::iblCacheOff() : ibl::iblCacheFromEnvironment(),
+                              makeBaker, equirect, settings);
 
     Image dfg = ibl::readTexture2D(luts.dfg.id(), 0);
     Image coat = ibl::readTexture2D(luts.coat.id(), 0);
@@ -130,7 +139,9 @@ void setup(CLI::App& app) {
                     "environment name in assets/env/ or a .hdr/.exr file (default studio)");
     cmd->add_option("--out", *out, "output directory")->required();
     cmd->add_option("--backend", *backend, "osmesa (default) | egl");
-    cmd->callback([env, out, backend] { run(*env, *out, *backend); });
+    auto noCache = std::make_shared<bool>(false);
+    cmd->add_flag("--no-cache", *noCache, kNoCacheHelp);
+    cmd->callback([env, out, backend, noCache] { run(*env, *out, *backend, *noCache); });
 }
 
 }  // namespace

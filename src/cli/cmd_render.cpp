@@ -1,6 +1,8 @@
 // `pbrview render`: one headless rasterizer frame (split-sum IBL) to PNG or EXR, through OSMesa
 // or EGL. The scene comes from the defaults (sphere, red_plastic, studio), then --scene FILE.json,
 // then the individual flags, so a flag always wins over the file.
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -22,25 +24,40 @@ struct RenderOptions {
     std::string backend = "osmesa", out;
     int supersample = 1;
     bool stageTimes = false;
+    bool noCache = false;
 };
 
-// Wall milliseconds of the steps of one render, printed by --stage-times (bench raster reads
-// them to break its cold-start figure down).
+// Wall and CPU milliseconds of the steps of one render, printed by --stage-times as
+// "name=wall/cpu" (bench raster reads them to break its cold-start figure down). CPU time is the
+// whole process's (llvmpipe's threads included): on a shared machine it moves far less than the
+// wall time does.
 class StageTimes {
   public:
     void lap(const char* name) {
         Clock::time_point now = Clock::now();
-        char entry[64];
-        std::snprintf(entry, sizeof entry, " %s=%.1f", name,
-                      std::chrono::duration<double, std::milli>(now - last_).count());
+        double cpu = cpuMs();
+        char entry[80];
+        std::snprintf(entry, sizeof entry, " %s=%.1f/%.1f", name,
+                      std::chrono::duration<double, std::milli>(now - last_).count(),
+                      cpu - lastCpu_);
         text_ += entry;
         last_ = now;
+        lastCpu_ = cpu;
     }
     const std::string& text() const { return text_; }
 
   private:
     using Clock = std::chrono::steady_clock;
+    static double cpuMs() {
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        auto ms = [](timeval t) {
+            return 1e3 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_usec);
+        };
+        return ms(usage.ru_utime) + ms(usage.ru_stime);
+    }
     Clock::time_point last_ = Clock::now();
+    double lastCpu_ = cpuMs();
     std::string text_;
 };
 
@@ -54,13 +71,14 @@ void run(const RenderOptions& o) {
     Scene scene = o.scene.build();
     raster::RenderSettings settings;
     settings.supersample = o.supersample;
+    settings.iblCache = !o.noCache;
     StageTimes times;
     raster::StageHook lap;
     if (o.stageTimes) lap = [&times](const char* stage) { times.lap(stage); };
     Image image = raster::renderRaster(scene, backend, settings, lap);
     saveRender(image, out, scene.view);
     times.lap("save");
-    if (o.stageTimes) std::fprintf(stderr, "stage ms:%s\n", times.text().c_str());
+    if (o.stageTimes) std::fprintf(stderr, "stage ms (wall/cpu):%s\n", times.text().c_str());
 }
 
 void setup(CLI::App& app) {
@@ -79,8 +97,9 @@ void setup(CLI::App& app) {
     cmd->add_option("--supersample", options->supersample,
                     "render at N x the size and box-filter down (1..4, default 1; 4x MSAA always)")
         ->check(CLI::Range(1, 4));
+    cmd->add_flag("--no-cache", options->noCache, kNoCacheHelp);
     cmd->add_flag("--stage-times", options->stageTimes,
-                  "print the wall milliseconds of each step to stderr (bench raster uses it)");
+                  "print the wall/CPU milliseconds of each step to stderr (bench raster uses it)");
     cmd->add_option("--out", options->out, "output FILE.png or FILE.exr (written atomically)")
         ->required();
     cmd->callback([options] { run(*options); });

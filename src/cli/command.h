@@ -33,6 +33,11 @@ struct CommandRegistrar {
 void setExitCode(int code);
 int exitCode();
 
+// The --no-cache flag's help, the same for every subcommand that bakes an environment.
+inline const char* const kNoCacheHelp =
+    "do not read or write the on-disk IBL cache ($XDG_CACHE_HOME/pbrview, else "
+    "~/.cache/pbrview; PBRVIEW_NO_CACHE=1 does the same)";
+
 }  // namespace pbr::cli
 
 #define PBR_REGISTER_COMMAND(name, order, setup) \

@@ -16,8 +16,26 @@ add_custom_command(
     DEPENDS lut_generator ${pbr_lut_sources} "${PROJECT_SOURCE_DIR}/shaders/ibl/lut_integrands.glsl"
     COMMENT "Computing the split-sum lookup tables from shaders/ibl/lut_integrands.glsl")
 
+# The IBL cache's key holds a hash of the bake's C++ sources (ibl_cache.h), made at build time.
+set(PBR_BAKE_HASH "${CMAKE_CURRENT_BINARY_DIR}/generated/bake_sources_hash.h")
+set(pbr_bake_sources
+    "${CMAKE_CURRENT_SOURCE_DIR}/environment_maps.cpp"
+    "${CMAKE_CURRENT_SOURCE_DIR}/environment_maps.h"
+    "${CMAKE_CURRENT_SOURCE_DIR}/ibl_cache.cpp")
+# "|"-separated: a ";" list would be split into several command arguments.
+string(REPLACE ";" "|" pbr_bake_source_arg "${pbr_bake_sources}")
+add_custom_command(
+    OUTPUT "${PBR_BAKE_HASH}"
+    COMMAND "${CMAKE_COMMAND}" "-DOUT=${PBR_BAKE_HASH}" "-DSOURCES=${pbr_bake_source_arg}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/hash_sources.cmake"
+    DEPENDS ${pbr_bake_sources} "${CMAKE_CURRENT_SOURCE_DIR}/hash_sources.cmake"
+    COMMENT "Hashing the IBL bake's sources for the IBL cache key"
+    VERBATIM)
+
 add_library(pbr_ibl STATIC
     environment_maps.cpp
+    ibl_cache.cpp
+    "${PBR_BAKE_HASH}"
     lut_builtin.cpp
     lut_cpu.cpp
     lut_gpu.cpp

@@ -226,15 +226,36 @@ float prefilterLevelRoughness(int level, int levels) {
     return t * t;
 }
 
+namespace {
+const char* const kFullscreen = "ibl/fullscreen.vert";
+const char* const kToCube = "ibl/equirect_to_cube.frag";
+const char* const kPrefilter = "ibl/prefilter.frag";
+const char* const kIrradiance = "ibl/irradiance.frag";
+const char* const kTexelTable = "ibl/texel_table.frag";
+}  // namespace
+
 IblBaker::IblBaker()
-    : toCube_({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
-               {GL_FRAGMENT_SHADER, "ibl/equirect_to_cube.frag"}}),
-      prefilter_(
-          {{GL_VERTEX_SHADER, "ibl/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "ibl/prefilter.frag"}}),
-      irradiance_(
-          {{GL_VERTEX_SHADER, "ibl/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "ibl/irradiance.frag"}}),
-      texelTable_({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
-                   {GL_FRAGMENT_SHADER, "ibl/texel_table.frag"}}) {}
+    : toCube_({{GL_VERTEX_SHADER, kFullscreen}, {GL_FRAGMENT_SHADER, kToCube}}),
+      prefilter_({{GL_VERTEX_SHADER, kFullscreen}, {GL_FRAGMENT_SHADER, kPrefilter}}),
+      irradiance_({{GL_VERTEX_SHADER, kFullscreen}, {GL_FRAGMENT_SHADER, kIrradiance}}),
+      texelTable_({{GL_VERTEX_SHADER, kFullscreen}, {GL_FRAGMENT_SHADER, kTexelTable}}) {}
+
+std::vector<std::filesystem::path> IblBaker::shaderFiles() {
+    return {kFullscreen, kToCube, kPrefilter, kIrradiance, kTexelTable};
+}
+
+void allocateEnvironmentTextures(EnvironmentMaps& maps) {
+    // Equirect: image row 0 (the top, v = 0 at +Y) is texture row 0, so texture t = v.
+    maps.equirect = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(maps.equirect.id(), mipCount(std::max(maps.width, maps.height)), GL_RGBA32F,
+                       maps.width, maps.height);
+    glTextureParameteri(maps.equirect.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(maps.equirect.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(maps.equirect.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(maps.equirect.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    maps.prefiltered = cubeTexture(maps.prefilterSize, maps.prefilterLevels);
+    maps.irradiance = cubeTexture(maps.irradianceSize, 1);
+}
 
 EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& settings,
                                BakeTimings* timings) const {
@@ -253,18 +274,10 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     times.prefilter.clear();
     PassClock clock(timings != nullptr);
 
-    // Equirect: image row 0 (the top, v = 0 at +Y) is texture row 0, so texture t = v.
-    int equirectLevels = mipCount(std::max(equirect.width, equirect.height));
-    maps.equirect = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(maps.equirect.id(), equirectLevels, GL_RGBA32F, equirect.width,
-                       equirect.height);
+    allocateEnvironmentTextures(maps);
     glTextureSubImage2D(maps.equirect.id(), 0, 0, 0, equirect.width, equirect.height, GL_RGBA,
                         GL_FLOAT, equirect.pixels.data());
     glGenerateTextureMipmap(maps.equirect.id());
-    glTextureParameteri(maps.equirect.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTextureParameteri(maps.equirect.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(maps.equirect.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTextureParameteri(maps.equirect.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 
     times.upload = clock.lap();
 
@@ -303,7 +316,6 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
             found = tables.emplace(n, makeTexelTable(texelTable_, maps.cube.id(), level, n)).first;
         return found->second;
     };
-    maps.prefiltered = cubeTexture(settings.prefilterSize, maps.prefilterLevels);
     prefilter_.use();
     prefilter_.set("uEnvCube", 0);
     // The table's samplers must name their own units even in the levels that do not read them
@@ -348,7 +360,6 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     }
 
     // 3. Irradiance / pi.
-    maps.irradiance = cubeTexture(settings.irradianceSize, 1);
     const TexelTable& irradianceTable = tableOfSize(settings.irradianceSourceSize);
     irradiance_.use();
     useTexelTable(irradiance_, irradianceTable);

@@ -6,6 +6,7 @@
 // its threads, so a face of <= 64^2 drawn alone ran on one of the two threads.
 #pragma once
 
+#include <filesystem>
 #include <vector>
 
 #include "gl/gl_objects.h"
@@ -47,11 +48,18 @@ float prefilterLevelRoughness(int level, int levels);
 struct EnvironmentMaps {
     int width = 0, height = 0;  // the equirect's size
     gl::Texture equirect;       // RGBA32F 2D with mips, repeat in u (for the sharp skybox)
-    gl::Texture cube;           // RGBA16F cube with mips, the FIS source
-    gl::Texture prefiltered;    // RGBA16F cube, prefilterLevels mips
-    gl::Texture irradiance;     // RGBA16F cube, E(n) / pi
+    // RGBA16F cube with mips, the source of the prefilter and irradiance passes. Nothing samples
+    // it after the bake, so an environment loaded from the IBL cache (ibl_cache.h) has none.
+    gl::Texture cube;
+    gl::Texture prefiltered;  // RGBA16F cube, prefilterLevels mips
+    gl::Texture irradiance;   // RGBA16F cube, E(n) / pi
     int cubeSize = 0, prefilterSize = 0, prefilterLevels = 0, irradianceSize = 0;
 };
+
+// Creates the equirect, prefiltered and irradiance textures of `maps` (storage and sampling
+// parameters) for the sizes it holds: what bake() fills, and what the IBL cache (ibl_cache.h)
+// uploads a stored bake into, so that a cached environment samples exactly as a baked one.
+void allocateEnvironmentTextures(EnvironmentMaps& maps);
 
 // The time of each pass of one bake, each ended by glFinish (only when asked for: the finishes
 // keep llvmpipe from overlapping passes). `pbrview bench raster` prints them. CPU time is the
@@ -72,6 +80,9 @@ class IblBaker {
     IblBaker();  // needs a current context
     EnvironmentMaps bake(const Image& equirect, const IblSettings& settings = {},
                          BakeTimings* timings = nullptr) const;
+    // Every shader file the programs are built from (relative to shaders/), for the IBL cache's
+    // key: a change to any of them (or to what they include) must miss.
+    static std::vector<std::filesystem::path> shaderFiles();
 
   private:
     gl::Program toCube_, prefilter_, irradiance_, texelTable_;

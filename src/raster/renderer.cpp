@@ -111,7 +111,6 @@ constexpr float kBlurRoughness = 0.5f;
 Renderer::Renderer(const ibl::LutSettings& lutSettings)
     : msTable_(ibl::uploadMsTable()),
       luts_(ibl::makeLuts(lutSettings, msTable_.id())),
-      baker_(std::make_unique<ibl::IblBaker>()),
       emptyVao_(gl::createVertexArray()) {}
 
 Renderer::~Renderer() = default;
@@ -162,7 +161,11 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p) const 
 }
 
 void Renderer::setEnvironment(const Image& equirect, const ibl::IblSettings& settings) {
-    environment_ = baker_->bake(equirect, settings);
+    auto baker = [this]() -> const ibl::IblBaker& {
+        if (!baker_) baker_ = std::make_unique<ibl::IblBaker>();
+        return *baker_;
+    };
+    environment_ = ibl::bakeThroughCache(iblCache_, baker, equirect, settings, &iblCacheOutcome_);
     hasEnvironment_ = true;
 }
 
@@ -364,6 +367,7 @@ Image renderRaster(const Scene& scene, gl::Backend backend, const RenderSettings
     auto [mesh, environment] = inputs.get();
     stage("load", false);
     Renderer renderer;
+    if (!settings.iblCache) renderer.setIblCache(ibl::iblCacheOff());
     stage("renderer", true);
     renderer.setEnvironment(environment);
     stage("ibl", true);

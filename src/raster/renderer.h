@@ -19,6 +19,7 @@
 #include "gl/gl_objects.h"
 #include "gl/program.h"
 #include "ibl/environment_maps.h"
+#include "ibl/ibl_cache.h"
 #include "ibl/luts.h"
 #include "image/image.h"
 
@@ -30,6 +31,9 @@ struct RenderSettings {
     // Renders at supersample x the size and box-filters down, so that edges and coverage get
     // msaaSamples * supersample^2 samples, like the path tracer's box-filtered primary rays.
     int supersample = 1;
+    // renderRaster reads and stores the baked environment in the on-disk IBL cache
+    // (ibl/ibl_cache.h) unless this is false or $PBRVIEW_NO_CACHE is set.
+    bool iblCache = true;
 };
 
 class Renderer {
@@ -41,7 +45,11 @@ class Renderer {
     Renderer& operator=(const Renderer&) = delete;
 
     // The IBL precompute for an equirectangular map (pbr::loadEnvironment).
+    // Goes through the IBL cache given by setIblCache (default: ibl::iblCacheFromEnvironment()).
     void setEnvironment(const Image& equirect, const ibl::IblSettings& settings = {});
+    void setIblCache(const ibl::IblCacheConfig& cache) { iblCache_ = cache; }
+    // What the last setEnvironment did (Hit: no precompute program was built or run).
+    ibl::CacheOutcome lastIblCacheOutcome() const { return iblCacheOutcome_; }
     void setModel(const Mesh& mesh);
     bool ready() const { return hasEnvironment_ && indexCount_ > 0; }
 
@@ -70,7 +78,9 @@ class Renderer {
     mutable std::map<int, gl::Program> backgroundVariants_;
     gl::Texture msTable_;
     ibl::GpuLuts luts_;
-    std::unique_ptr<ibl::IblBaker> baker_;
+    std::unique_ptr<ibl::IblBaker> baker_;  // built on the first environment the cache misses
+    ibl::IblCacheConfig iblCache_ = ibl::iblCacheFromEnvironment();
+    ibl::CacheOutcome iblCacheOutcome_ = ibl::CacheOutcome::Off;
     ibl::EnvironmentMaps environment_;
     bool hasEnvironment_ = false;
     gl::VertexArray meshVao_, emptyVao_;

@@ -1,0 +1,340 @@
+#include "ibl/ibl_cache.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "bake_sources_hash.h"
+#include "gl/shader_source.h"
+
+namespace pbr::ibl {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Bump when the file layout below changes.
+constexpr uint32_t kFormatVersion = 1;
+constexpr char kMagic[8] = {'P', 'B', 'R', 'V', 'I', 'B', 'L', '\n'};
+
+// The fixed-size header; the payload follows: the equirect's mips 1.. (RGBA32F; mip 0 is the
+// caller's image), the prefiltered mips and the irradiance (RGBA16F, six faces per level), each
+// level tightly packed as glGetTextureImage returns it. The bake's source cube (two thirds of
+// the bytes) is left out: nothing samples it after the bake, and every byte read costs llvmpipe
+// a fresh page of texture memory.
+struct Header {
+    char magic[8];
+    uint32_t version;
+    uint32_t headerBytes;
+    uint64_t keyHi, keyLo;
+    int32_t width, height, cubeSize, prefilterSize, prefilterLevels, irradianceSize;
+    uint64_t payloadBytes;
+    uint64_t payloadHashHi, payloadHashLo;
+};
+
+int mipCount(int size) {
+    int levels = 1;
+    while ((size >>= 1) > 0) ++levels;
+    return levels;
+}
+
+// One level of one texture in the payload.
+struct Level {
+    GLuint texture;
+    int level, width, height, depth;  // depth: 1 for the 2D equirect, 6 faces for a cube
+    GLenum type;                      // GL_FLOAT (RGBA32F) or GL_HALF_FLOAT (RGBA16F)
+    size_t bytes() const {
+        return static_cast<size_t>(width) * static_cast<size_t>(height) *
+               static_cast<size_t>(depth) * (type == GL_FLOAT ? 16u : 8u);
+    }
+};
+
+// The payload's levels for maps whose textures exist (allocateEnvironmentTextures).
+std::vector<Level> payloadLevels(const EnvironmentMaps& maps) {
+    std::vector<Level> levels;
+    int equirectLevels = mipCount(std::max(maps.width, maps.height));
+    for (int l = 1; l < equirectLevels; ++l)
+        levels.push_back({maps.equirect.id(), l, std::max(1, maps.width >> l),
+                          std::max(1, maps.height >> l), 1, GL_FLOAT});
+    auto cube = [&levels](const gl::Texture& texture, int size, int count) {
+        for (int l = 0; l < count; ++l) {
+            int s = std::max(1, size >> l);
+            levels.push_back({texture.id(), l, s, s, 6, GL_HALF_FLOAT});
+        }
+    };
+    cube(maps.prefiltered, maps.prefilterSize, maps.prefilterLevels);
+    cube(maps.irradiance, maps.irradianceSize, 1);
+    return levels;
+}
+
+size_t payloadBytes(const std::vector<Level>& levels) {
+    size_t total = 0;
+    for (const Level& level : levels) total += level.bytes();
+    return total;
+}
+
+void warn(const fs::path& file, const std::string& what) {
+    std::fprintf(stderr, "pbrview: warning: IBL cache entry '%s' %s; baking the environment\n",
+                 file.c_str(), what.c_str());
+}
+
+void hashFile(ContentHasher& hasher, const fs::path& shader) {
+    // The text the driver compiles, includes expanded (shader_source.h).
+    hasher.add(shader.string());
+    hasher.add(gl::loadShaderSource(shader).text);
+}
+
+std::string glString(GLenum name) {
+    const GLubyte* text = glGetString(name);
+    return text ? reinterpret_cast<const char*>(text) : "";
+}
+
+// Oldest use first (a hit touches its entry), then deletes beyond the bounds.
+void evict(const IblCacheConfig& cache) {
+    struct Entry {
+        fs::path path;
+        fs::file_time_type used;
+        std::uintmax_t bytes;
+    };
+    std::vector<Entry> entries;
+    std::error_code ec;
+    for (const fs::directory_entry& e : fs::directory_iterator(cache.dir, ec)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("ibl-", 0) != 0 || e.path().extension() != ".bin") continue;
+        std::error_code ignored;
+        entries.push_back({e.path(), e.last_write_time(ignored), e.file_size(ignored)});
+    }
+    std::sort(entries.begin(), entries.end(),
+              [](const Entry& a, const Entry& b) { return a.used > b.used; });  // newest first
+    std::uintmax_t kept = 0;
+    for (size_t i = 0; i < entries.size(); ++i) {
+        kept += entries[i].bytes;
+        // The newest entry stays even when it alone is over maxBytes.
+        if (i > 0 && (static_cast<int>(i) >= cache.maxEntries || kept > cache.maxBytes)) {
+            std::error_code ignored;
+            fs::remove(entries[i].path, ignored);
+        }
+    }
+}
+
+}  // namespace
+
+IblCacheConfig iblCacheFromEnvironment() {
+    IblCacheConfig cache;
+    const char* off = std::getenv("PBRVIEW_NO_CACHE");
+    if (off && *off && std::strcmp(off, "0") != 0) return cache;
+    const char* xdg = std::getenv("XDG_CACHE_HOME");
+    const char* home = std::getenv("HOME");
+    // XDG base directory spec: a relative XDG_CACHE_HOME is invalid and must be ignored.
+    if (xdg && *xdg == '/')
+        cache.dir = fs::path(xdg) / "pbrview";
+    else if (home && *home == '/')
+        cache.dir = fs::path(home) / ".cache" / "pbrview";
+    return cache;
+}
+
+Hash128 iblCacheKey(const Image& equirect, const IblSettings& settings) {
+    ContentHasher hasher;
+    hasher.add("pbrview IBL cache");
+    hasher.addValue(kFormatVersion);
+    hasher.add(PBR_IBL_BAKE_SOURCES_HASH);
+    hasher.add(glString(GL_VENDOR));
+    hasher.add(glString(GL_RENDERER));
+    hasher.add(glString(GL_VERSION));
+    for (const fs::path& shader : IblBaker::shaderFiles()) hashFile(hasher, shader);
+    // Field by field (no struct padding in the key).
+    const int ints[] = {settings.cubeSize,        settings.prefilterSize,
+                        settings.prefilterLevels, settings.prefilterGridSize,
+                        settings.exactSourceSize, settings.tailSourceSize,
+                        settings.irradianceSize,  settings.irradianceSourceSize};
+    hasher.add(ints, sizeof ints);
+    const float floats[] = {settings.prefilterExactRoughness, settings.prefilterTailRoughness};
+    hasher.add(floats, sizeof floats);
+    const int size[] = {equirect.width, equirect.height};
+    hasher.add(size, sizeof size);
+    hasher.add(equirect.pixels.data(), equirect.pixels.size() * sizeof(glm::vec4));
+    return hasher.finish();
+}
+
+fs::path iblCacheEntryPath(const IblCacheConfig& cache, const Hash128& key) {
+    return cache.dir / ("ibl-" + key.hex() + ".bin");
+}
+
+std::optional<EnvironmentMaps> loadIblCacheEntry(const IblCacheConfig& cache, const Hash128& key,
+                                                 const Image& equirect, bool* rejected) {
+    if (rejected) *rejected = false;
+    if (!cache.enabled()) return std::nullopt;
+    const fs::path file = iblCacheEntryPath(cache, key);
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return std::nullopt;  // a miss, not an error
+    auto reject = [&](const std::string& why) -> std::optional<EnvironmentMaps> {
+        warn(file, why);
+        if (rejected) *rejected = true;
+        return std::nullopt;
+    };
+    Header header{};
+    if (!in.read(reinterpret_cast<char*>(&header), sizeof header))
+        return reject("is shorter than its header");
+    if (std::memcmp(header.magic, kMagic, sizeof kMagic) != 0)
+        return reject("is not a pbrview IBL cache file");
+    if (header.version != kFormatVersion || header.headerBytes != sizeof(Header))
+        return reject("has format version " + std::to_string(header.version) + ", not " +
+                      std::to_string(kFormatVersion));
+    if (header.keyHi != key.hi || header.keyLo != key.lo)
+        return reject("holds another environment's key");
+    // Every size is checked against what the caller asked for before any is used.
+    const int limit = 1 << 14;
+    auto inRange = [limit](int v) { return v >= 1 && v <= limit; };
+    if (header.width != equirect.width || header.height != equirect.height ||
+        equirect.pixels.size() !=
+            static_cast<size_t>(equirect.width) * static_cast<size_t>(equirect.height) ||
+        !inRange(header.cubeSize) || !inRange(header.prefilterSize) ||
+        !inRange(header.irradianceSize) || header.prefilterLevels < 1 ||
+        header.prefilterLevels > mipCount(header.prefilterSize))
+        return reject("has sizes that do not match its environment");
+
+    EnvironmentMaps maps;
+    maps.width = header.width;
+    maps.height = header.height;
+    maps.cubeSize = header.cubeSize;
+    maps.prefilterSize = header.prefilterSize;
+    maps.prefilterLevels = header.prefilterLevels;
+    maps.irradianceSize = header.irradianceSize;
+    // The layout first with no textures (ids 0), to size the read.
+    const size_t expected = payloadBytes(payloadLevels(maps));
+    if (header.payloadBytes != expected)
+        return reject("declares " + std::to_string(header.payloadBytes) + " payload bytes, not " +
+                      std::to_string(expected));
+    std::vector<char> payload(expected);
+    if (!in.read(payload.data(), static_cast<std::streamsize>(expected)))
+        return reject("is truncated");
+    if (in.peek() != std::char_traits<char>::eof()) return reject("has trailing bytes");
+    ContentHasher check;
+    check.add(payload.data(), payload.size());
+    Hash128 sum = check.finish();
+    if (sum.hi != header.payloadHashHi || sum.lo != header.payloadHashLo)
+        return reject("is corrupt (checksum mismatch)");
+
+    allocateEnvironmentTextures(maps);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTextureSubImage2D(maps.equirect.id(), 0, 0, 0, equirect.width, equirect.height, GL_RGBA,
+                        GL_FLOAT, equirect.pixels.data());
+    size_t offset = 0;
+    for (const Level& level : payloadLevels(maps)) {
+        const char* data = payload.data() + offset;
+        if (level.depth == 1)
+            glTextureSubImage2D(level.texture, level.level, 0, 0, level.width, level.height,
+                                GL_RGBA, level.type, data);
+        else  // the six faces of a cube level as layers (GL 4.5 section 8.6)
+            glTextureSubImage3D(level.texture, level.level, 0, 0, 0, level.width, level.height, 6,
+                                GL_RGBA, level.type, data);
+        offset += level.bytes();
+    }
+    // As bake() leaves it (the renderer also enables it per draw).
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    // The entry's time is its last use, which eviction goes by.
+    std::error_code ignored;
+    fs::last_write_time(file, fs::file_time_type::clock::now(), ignored);
+    return maps;
+}
+
+void storeIblCacheEntry(const IblCacheConfig& cache, const Hash128& key,
+                        const EnvironmentMaps& maps) {
+    if (!cache.enabled()) return;
+    const fs::path file = iblCacheEntryPath(cache, key);
+    std::vector<Level> levels = payloadLevels(maps);
+    std::vector<char> payload(payloadBytes(levels));
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    size_t offset = 0;
+    for (const Level& level : levels) {
+        glGetTextureImage(level.texture, level.level, GL_RGBA, level.type,
+                          static_cast<GLsizei>(level.bytes()), payload.data() + offset);
+        offset += level.bytes();
+    }
+    Header header{};
+    std::memcpy(header.magic, kMagic, sizeof kMagic);
+    header.version = kFormatVersion;
+    header.headerBytes = sizeof(Header);
+    header.keyHi = key.hi;
+    header.keyLo = key.lo;
+    header.width = maps.width;
+    header.height = maps.height;
+    header.cubeSize = maps.cubeSize;
+    header.prefilterSize = maps.prefilterSize;
+    header.prefilterLevels = maps.prefilterLevels;
+    header.irradianceSize = maps.irradianceSize;
+    header.payloadBytes = payload.size();
+    ContentHasher sum;
+    sum.add(payload.data(), payload.size());
+    Hash128 hash = sum.finish();
+    header.payloadHashHi = hash.hi;
+    header.payloadHashLo = hash.lo;
+
+    std::error_code ec;
+    fs::create_directories(cache.dir, ec);
+    // Unique per process and call, so that two processes storing the same key never share it;
+    // the rename is atomic, so a reader sees the old entry, the new one or none.
+    static std::atomic<unsigned> counter{0};
+    std::string tempName(1, '.');
+    tempName.append(file.filename().string())
+        .append(".tmp-")
+        .append(std::to_string(::getpid()))
+        .append("-")
+        .append(std::to_string(counter++));
+    const fs::path temp = cache.dir / tempName;
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        out.write(reinterpret_cast<const char*>(&header), sizeof header);
+        out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+        out.close();
+        if (!out) {
+            fs::remove(temp, ec);
+            std::fprintf(stderr, "pbrview: warning: cannot write the IBL cache entry '%s'\n",
+                         file.c_str());
+            return;
+        }
+    }
+    fs::rename(temp, file, ec);
+    if (ec) {
+        std::error_code ignored;
+        fs::remove(temp, ignored);
+        std::fprintf(stderr, "pbrview: warning: cannot store the IBL cache entry '%s': %s\n",
+                     file.c_str(), ec.message().c_str());
+        return;
+    }
+    evict(cache);
+}
+
+EnvironmentMaps bakeThroughCache(const IblCacheConfig& cache,
+                                 const std::function<const IblBaker&()>& baker,
+                                 const Image& equirect, const IblSettings& settings,
+                                 CacheOutcome* outcome) {
+    CacheOutcome result = CacheOutcome::Off;
+    EnvironmentMaps maps;
+    if (cache.enabled()) {
+        Hash128 key = iblCacheKey(equirect, settings);
+        bool rejected = false;
+        if (std::optional<EnvironmentMaps> hit =
+                loadIblCacheEntry(cache, key, equirect, &rejected)) {
+            if (outcome) *outcome = CacheOutcome::Hit;
+            return std::move(*hit);
+        }
+        result = rejected ? CacheOutcome::Rejected : CacheOutcome::Miss;
+        maps = baker().bake(equirect, settings);
+        storeIblCacheEntry(cache, key, maps);
+    } else {
+        maps = baker().bake(equirect, settings);
+    }
+    if (outcome) *outcome = result;
+    return maps;
+}
+
+}  // namespace pbr::ibl
