@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/scene.h"
 #include "ibl/environment_maps.h"
+#include "ibl/ibl_cache.h"
 #include "ibl/luts.h"
 #include "ibl/ms_texture.h"
 #include "image/environment.h"
@@ -53,16 +54,25 @@ std::string loadLine() {
 }
 
 std::string renderCommand(const BenchOptions& o, const std::filesystem::path& out,
-                          const std::string& extra) {
+                          const std::string& extra, const std::string& environment = "") {
     std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
-    return "'" + self.string() + "' render --size 512x512 --backend " + o.backend + " --out '" +
-           out.string() + "'" + extra;
+    return environment + "'" + self.string() + "' render --size 512x512 --backend " + o.backend +
+           " --out '" + out.string() + "'" + extra;
 }
 
-double coldStartMs(const BenchOptions& o, std::vector<double>& all) {
+// The environment of a machine's very first run: neither pbrview's IBL cache nor Mesa's own
+// shader cache (~/.cache/mesa_shader_cache) is read or written.
+const char* const kNoCaches = "PBRVIEW_NO_CACHE=1 MESA_SHADER_CACHE_DISABLE=true ";
+
+// The median of o.runs cold starts. With caches warm (environment ""), one untimed run first
+// fills both caches, so that every timed run finds them warm.
+double coldStartMs(const BenchOptions& o, std::vector<double>& all,
+                   const std::string& environment = "") {
     std::filesystem::path out = std::filesystem::temp_directory_path() /
                                 ("pbrview_bench_" + std::to_string(getpid()) + ".png");
-    std::string command = renderCommand(o, out, " > /dev/null 2>&1");
+    std::string command = renderCommand(o, out, " > /dev/null 2>&1", environment);
+    if (environment.empty() && std::system(command.c_str()) != 0)
+        throw Error("bench raster: `" + command + "` failed", 1);
     for (int i = 0; i < o.runs; ++i) {
         std::filesystem::remove(out);
         Clock::time_point start = Clock::now();
@@ -76,8 +86,9 @@ double coldStartMs(const BenchOptions& o, std::vector<double>& all) {
     return median(all);
 }
 
-// One more cold start with --stage-times: its steps (load, context, renderer, ibl, frame, save)
-// and the rest of the process (start-up before main, library loading, exit).
+// One more cold start (caches warm) with --stage-times: its steps (load, context, renderer, ibl,
+// frame, save; wall/CPU ms) and the rest of the process (start-up before main, library loading,
+// exit).
 std::string coldStartStages(const BenchOptions& o) {
     std::filesystem::path dir = std::filesystem::temp_directory_path();
     std::string tag = std::to_string(getpid());
@@ -162,9 +173,10 @@ void run(const BenchOptions& o) {
     std::printf("pbrview bench raster\n%s\n%s (start)\n", benchMachineLine().c_str(),
                 loadLine().c_str());
 
-    std::vector<double> cold;
+    std::vector<double> cold, first;
     double coldMedian = o.stagesOnly ? 0.0 : coldStartMs(o, cold);
     std::string coldStages = o.stagesOnly ? std::string() : coldStartStages(o);
+    double firstMedian = o.stagesOnly ? 0.0 : coldStartMs(o, first, kNoCaches);
 
     Scene scene = defaultScene();
     Mesh mesh = loadModel(scene.model);
@@ -208,6 +220,7 @@ void run(const BenchOptions& o) {
 
     start = Clock::now();
     raster::Renderer renderer;
+    renderer.setIblCache(ibl::iblCacheOff());  // it times the bake, not the cache
     glFinish();
     double constructMs = msSince(start);
     std::vector<double> bake;
@@ -244,9 +257,13 @@ void run(const BenchOptions& o) {
 
     std::printf("\n| measurement | median | target | runs |\n|---|---|---|---|\n");
     std::printf(
-        "| cold start `pbrview render --size 512x512` (process to PNG) | %.0f ms | <= 500 ms "
-        "| %d |\n",
+        "| cold start `pbrview render --size 512x512` (process to PNG), IBL + Mesa shader "
+        "caches warm | %.0f ms | <= 500 ms | %d |\n",
         coldMedian, o.runs);
+    std::printf(
+        "| first run on a machine: the same with both caches off (PBRVIEW_NO_CACHE=1 "
+        "MESA_SHADER_CACHE_DISABLE=true) | %.0f ms | - | %d |\n",
+        firstMedian, o.runs);
     std::printf(
         "| IBL precompute, %dx%d environment (cube, prefilter, irradiance) | %.0f ms | <= "
         "200 ms | %d |\n",
@@ -258,7 +275,7 @@ void run(const BenchOptions& o) {
     std::printf("| frame: draw() at %dx%d, 4x MSAA, sphere | %.1f ms | <= 33 ms | %d |\n", width,
                 height, median(frames), o.frames);
 
-    std::printf("\ncold start, one run with --stage-times (ms):%s\n", coldStages.c_str());
+    std::printf("\ncold start (caches warm), one run with --stage-times:%s\n", coldStages.c_str());
     printStages(stages, env, contextMs, bakerMs, firstBakeMs, gpuLutMs);
     std::printf("%s (end)\n", loadLine().c_str());
 }
@@ -267,7 +284,8 @@ void setup(CLI::App& bench) {
     auto options = std::make_shared<BenchOptions>();
     CLI::App* cmd = bench.add_subcommand(
         "raster",
-        "Rasterizer timings: cold start of `pbrview render` 512x512, IBL precompute, "
+        "Rasterizer timings: cold start of `pbrview render` 512x512 (caches warm, and a "
+        "first run with both caches off), IBL precompute, "
         "frame time at 1280x720 (median of the runs)");
     cmd->add_option("--backend", options->backend, "osmesa (default) | egl");
     cmd->add_option("--runs", options->runs, "cold starts and precomputes to time (default 5)")

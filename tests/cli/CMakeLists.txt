@@ -49,3 +49,9 @@ add_test(NAME cli_default_headless
          COMMAND sh -c "env -u DISPLAY -u WAYLAND_DISPLAY \"$0\" && test -s \"$(dirname \"$0\")/default.png\""
                  $<TARGET_FILE:pbrview>)
 set_tests_properties(cli_default_headless PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*default.png")
+# The IBL cache from the command line, in a folder of its own (ctest turns the cache off for
+# every other test): a render stores one entry, a second render hits it and writes the same
+# pixels (pbrview diff exit 0 = pass at RMSE 0), and --no-cache or PBRVIEW_NO_CACHE=1 write none.
+add_test(NAME cli_ibl_cache_store_hit_and_off
+         COMMAND sh -c "d=\"$1\"; rm -rf \"$d\" && mkdir -p \"$d\" && export XDG_CACHE_HOME=\"$d/xdg\" PBRVIEW_NO_CACHE=0 && \"$0\" render --size 32x32 --no-cache --out \"$d/off.png\" && test ! -d \"$d/xdg/pbrview\" && PBRVIEW_NO_CACHE=1 \"$0\" render --size 32x32 --out \"$d/off2.png\" && test ! -d \"$d/xdg/pbrview\" && \"$0\" render --size 32x32 --out \"$d/miss.png\" && test $(ls \"$d/xdg/pbrview\" | wc -l) -eq 1 && \"$0\" render --size 32x32 --out \"$d/hit.png\" && test $(ls \"$d/xdg/pbrview\" | wc -l) -eq 1 && \"$0\" diff \"$d/hit.png\" \"$d/off.png\" --metric rmse --fail 0"
+                 $<TARGET_FILE:pbrview> "${cli_dir}/ibl_cache")
