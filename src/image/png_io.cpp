@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <thread>
 
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -84,14 +85,27 @@ void writePngFile(const Image& image, const fs::path& path, float exposureEv, in
         float c = std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, 1.0f);
         return static_cast<unsigned char>(std::lround(c * 255.0f));
     };
-    for (size_t i = 0; i < image.pixels.size(); ++i) {
-        const glm::vec4& px = image.pixels[i];
-        glm::vec3 display =
-            shading::displayEncode(glm::vec3(px.x, px.y, px.z), exposureEv, tonemap);
-        rgba[4 * i + 0] = quantize(display.x);
-        rgba[4 * i + 1] = quantize(display.y);
-        rgba[4 * i + 2] = quantize(display.z);
-        rgba[4 * i + 3] = quantize(px.w);
+    auto encode = [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+            const glm::vec4& px = image.pixels[i];
+            glm::vec3 display =
+                shading::displayEncode(glm::vec3(px.x, px.y, px.z), exposureEv, tonemap);
+            rgba[4 * i + 0] = quantize(display.x);
+            rgba[4 * i + 1] = quantize(display.y);
+            rgba[4 * i + 2] = quantize(display.z);
+            rgba[4 * i + 3] = quantize(px.w);
+        }
+    };
+    // The tone map and sRGB encode were ~8 ms CPU of a 512x512 save, on one core while the
+    // other idled at the end of `pbrview render`: the second half runs on a second thread.
+    // Each pixel is encoded alone, so the bytes do not depend on the split.
+    const size_t count = image.pixels.size();
+    if (count >= (size_t{1} << 16)) {
+        std::thread second(encode, count / 2, count);
+        encode(0, count / 2);
+        second.join();
+    } else {
+        encode(0, count);
     }
     if (!stbi_write_png(path.c_str(), image.width, image.height, 4, rgba.data(), image.width * 4)) {
         throw Error("stb_image_write could not write the PNG data");
