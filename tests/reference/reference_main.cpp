@@ -9,6 +9,9 @@
 //       writes the budgets file from a fresh table (see budgets() for the rule).
 //   pbr_reference noise --spp N PRESET ENV
 //       relMAE between two traces of N spp with different seeds (how much of a number is noise).
+//   pbr_reference rings --refs DIR PRESET ENV
+//       where on the sphere the table's relMAE comes from: per ring of NoV, its share of the
+//       relMAE and the ratio raster / reference of the ring's summed radiance.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,7 +26,11 @@
 
 #include "core/error.h"
 #include "core/material_io.h"
+#include "core/mesh.h"
+#include "gl/context.h"
+#include "image/environment.h"
 #include "image/image_io.h"
+#include "raster/renderer.h"
 #include "reference_set.h"
 #include "reference_table.h"
 #include "trace/tracer.h"
@@ -46,8 +53,8 @@ struct Args {
 Args parseArgs(int argc, char** argv) {
     Args a;
     CLI::App app("pbr_reference: the raster-against-reference set (tests/reference/README.md)");
-    app.add_option("mode", a.mode, "regenerate | table | noise | budgets")->required();
-    app.add_option("names", a.names, "PRESET_ENV... (regenerate) or PRESET ENV (noise)");
+    app.add_option("mode", a.mode, "regenerate | table | noise | budgets | rings")->required();
+    app.add_option("names", a.names, "PRESET_ENV... (regenerate) or PRESET ENV (noise, rings)");
     app.add_option("--refs", a.refs, "folder of the reference EXRs");
     app.add_option("--budgets", a.budgets, "budgets.json to check the table against");
     app.add_option("--markdown", a.markdown, "file the table (or the budgets) is written to");
@@ -166,6 +173,69 @@ int noise(const Args& a) {
     return 0;
 }
 
+// NoV at a pixel centre of the canonical scene (camera on +z at distance 4.2, fov 30, unit
+// sphere at the origin), or -1 where the centre ray misses the sphere.
+double canonicalNoV(const Scene& scene, int x, int y) {
+    double tanHalf =
+        std::tan(0.5 * static_cast<double>(scene.camera.fovYDeg) * 3.14159265358979 / 180.0);
+    double u = (2.0 * (x + 0.5) / scene.view.width - 1.0) * tanHalf;
+    double v = (1.0 - 2.0 * (y + 0.5) / scene.view.height) * tanHalf;
+    double len = std::sqrt(u * u + v * v + 1.0);
+    double dx = u / len, dy = v / len, dz = -1.0 / len;
+    double oz = static_cast<double>(scene.camera.distance);
+    // |o + t d|^2 = 1: t^2 + 2 t (o.d) + |o|^2 - 1 = 0.
+    double b = oz * dz, c = oz * oz - 1.0, disc = b * b - c;
+    if (disc < 0.0) return -1.0;
+    double t = -b - std::sqrt(disc);
+    double nx = t * dx, ny = t * dy, nz = oz + t * dz;
+    return -(nx * dx + ny * dy + nz * dz);
+}
+
+int rings(const Args& a) {
+    if (a.refs.empty() || a.names.size() != 2) throw Error("rings takes --refs DIR PRESET ENV");
+    Scene scene = canonicalScene(a.names[0], a.names[1]);
+    std::unique_ptr<gl::Context> context = gl::createHeadlessContext(gl::Backend::OSMesa);
+    raster::Renderer renderer;
+    renderer.setEnvironment(loadEnvironment(a.names[1]));
+    renderer.setModel(loadModel("sphere"));
+    raster::RenderSettings settings;
+    settings.supersample = 2;  // as measureTable
+    Image raster = renderer.render(scene, settings);
+    Image reference = loadImage(referencePath(a.refs, a.names[0], a.names[1]));
+    constexpr int kRings = 10;  // ring k: NoV in [k / 10, (k + 1) / 10); the edge pixels first
+    double absDiff[kRings + 1] = {}, sumRaster[kRings + 1] = {}, sumRef[kRings + 1] = {};
+    int count[kRings + 1] = {};
+    double total = 0.0;
+    for (int y = 0; y < reference.height; ++y)
+        for (int x = 0; x < reference.width; ++x) {
+            glm::vec4 t = reference.at(x, y), r = raster.at(x, y);
+            if (t.a < 0.5f) continue;
+            double NoV = canonicalNoV(scene, x, y);
+            int k = NoV < 0.0 ? 0 : 1 + std::min(kRings - 1, static_cast<int>(NoV * kRings));
+            for (int c = 0; c < 3; ++c) {
+                absDiff[k] += static_cast<double>(std::abs(r[c] - t[c]));
+                sumRaster[k] += static_cast<double>(r[c]);
+                sumRef[k] += static_cast<double>(t[c]);
+                total += static_cast<double>(std::abs(t[c]));
+            }
+            ++count[k];
+        }
+    std::printf("%s %s: relMAE %.4f\n  NoV ring     pixels  share of relMAE  raster/ref\n",
+                a.names[0].c_str(), a.names[1].c_str(), coveredRelMae(raster, reference));
+    for (int k = 0; k <= kRings; ++k) {
+        if (count[k] == 0) continue;
+        char ring[32];
+        if (k == 0)
+            std::snprintf(ring, sizeof ring, "edge     ");
+        else
+            std::snprintf(ring, sizeof ring, "%.1f-%.1f  ", (k - 1) / double(kRings),
+                          k / double(kRings));
+        std::printf("  %s %7d  %15.4f  %10.4f\n", ring, count[k], absDiff[k] / total,
+                    sumRaster[k] / std::max(sumRef[k], 1e-30));
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -175,7 +245,8 @@ int main(int argc, char** argv) {
         if (a.mode == "table") return table(a);
         if (a.mode == "noise") return noise(a);
         if (a.mode == "budgets") return budgets(a);
-        throw Error("unknown mode '" + a.mode + "' (regenerate, table, noise, budgets)");
+        if (a.mode == "rings") return rings(a);
+        throw Error("unknown mode '" + a.mode + "' (regenerate, table, noise, budgets, rings)");
     } catch (const Error& e) {
         std::fprintf(stderr, "pbr_reference: error: %s\n", e.what());
         return 2;
