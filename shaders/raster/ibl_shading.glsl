@@ -203,15 +203,37 @@ vec3 coatLobeRadiance(vec3 R, float alpha, vec3 dRdx, vec3 dRdy) {
     return sum / span;
 }
 
+// The perceptual roughness at which the isotropic DFG table gives anisotropic GGX's directional
+// albedo. Anisotropic GGX (alphaX, alphaY) reflects less than isotropic GGX at their geometric
+// mean (msRoughness), and how much less depends on V's azimuth phi to T. Against the shared
+// single-scattering albedo (F = 1, 64k VNDF samples; brushed_steel alphas 0.232/0.065, geometric
+// mean 0.122), E(NoV = 0.5) is 0.903/0.921/0.952 at phi = 0/45/90 degrees, isotropic E at the
+// geometric mean 0.954 and at the rms alpha 0.919; the projected alpha along V (cos^2 alphaX^2 +
+// sin^2 alphaY^2, Heitz 2014 sec. 5.2) swings too far. alpha^2 is read between the rms alpha^2
+// and the projected one, kAnisoProjectedWeight of the way (brushed_steel furnace relMAE
+// 0.0130/0.0101/0.0090/0.0106/0.0142 at 0/0.15/0.3/0.5/0.7; 0.0335 at the geometric mean;
+// studio/outdoor 0.405/0.091 -> 0.397/0.093). Isotropic lobes give their own roughness.
+const float kAnisoProjectedWeight = 0.3f;
+float anisotropicAlbedoRoughness(vec3 T, vec3 B, vec3 V, float alphaX, float alphaY) {
+    vec2 azimuth = vec2(dot(V, T), dot(V, B));
+    float len2 = dot(azimuth, azimuth);
+    vec2 c2 = len2 > 1e-8f ? azimuth * azimuth / len2 : vec2(0.5f);
+    float projected2 = c2.x * alphaX * alphaX + c2.y * alphaY * alphaY;
+    float rms2 = 0.5f * (alphaX * alphaX + alphaY * alphaY);
+    return sqrt(sqrt(mix(rms2, projected2, kAnisoProjectedWeight)));
+}
+
 vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss) {
     float NoV = clamp(dot(N, V), 1e-4f, 1.0f);
     if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * diffuseIrradiance(N);
     vec3 irradiance = diffuseIrradiance(
         diffuseDominantDirection(N, V, NoV, sqr(p.perceptualRoughness)));
 
-    float roughness = p.msRoughness;
     vec3 R = reflect(-V, N);
-    vec4 dfg = texture(uDfgLut, lutCoord(NoV, roughness));
+    float albedoRoughness = p.alphaX == p.alphaY
+                                ? p.msRoughness
+                                : anisotropicAlbedoRoughness(T, B, V, p.alphaX, p.alphaY);
+    vec4 dfg = texture(uDfgLut, lutCoord(NoV, albedoRoughness));
     vec4 coatLut = texture(uCoatLut, lutCoord(NoV, 0.5f));
 
     // Diffuse: Burley / HK directional albedo x irradiance; sheen likewise.
