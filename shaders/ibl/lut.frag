@@ -3,7 +3,8 @@
 //   attachment 0 (dfg):  R = DFG scale A, G = DFG bias B, B = Burley diffuse albedo,
 //                        A = subsurface (HK) albedo; x = NoV, y = perceptual roughness.
 //   attachment 1 (coat): R = sheen albedo (x = NoV), G = clearcoat albedo (x = NoV,
-//                        y = clearcoatGloss), B = 0, A = 1.
+//                        y = clearcoatGloss), B, A = the Fw-weighted GGX and Burley albedos
+//                        under a clearcoat (integrateCoatAttenuation; y = perceptual roughness).
 #include "../shared/bridge.glsl"
 // energy.glsl's host hook (the LUT integrands never read the table; the hook must exist).
 uniform sampler2D uMsTable;
@@ -22,5 +23,6 @@ void main() {
     vec2 dfg = integrateDfg(xy.x, xy.y, uSampleCount);
     vec3 diffuse = integrateDiffuseAlbedos(xy.x, xy.y, uSampleCount);
     outDfg = vec4(dfg, diffuse.x, diffuse.y);
-    outCoat = vec4(diffuse.z, integrateClearcoatAlbedo(xy.x, xy.y, uSampleCount), 0.0f, 1.0f);
+    outCoat = vec4(diffuse.z, integrateClearcoatAlbedo(xy.x, xy.y, uSampleCount),
+                   integrateCoatAttenuation(xy.x, xy.y, uSampleCount));
 }

@@ -71,4 +71,31 @@ FN float integrateClearcoatAlbedo(float NoV, float clearcoatGloss, int sampleCou
     return sum / float(sampleCount);
 }
 
+// What a clearcoat takes from the lobes under it. bsdf.glsl attenuates the base by
+// 1 - clearcoat F_Schlick(CLEARCOAT_F0, LoH) per direction pair, and F_Schlick = F0 + (1 - F0) Fw,
+// so the base's attenuated albedo needs, besides the lobe's albedo, its albedo weighted by
+// Fw(LoH) = F_SchlickWeight(LoH): x = int Fw(VoH)^2 f_GGX cos with F = Fw (single scattering, as
+// integrateDfg: with B = int Fw f cos the GGX lobe's Fw-weighted albedo is F0 (B - x) + x);
+// y = int Fw(LoH) Fd_Burley cos per unit albedo (as integrateDiffuseAlbedos).
+FN vec2 integrateCoatAttenuation(float NoV, float perceptualRoughness, int sampleCount) {
+    float alpha = max(perceptualRoughness * perceptualRoughness, GGX_ALPHA_MIN);
+    vec3 wo = lutViewDirection(NoV);
+    float g1 = G1_SmithGGX(wo, alpha, alpha);
+    vec2 sum = vec2(0.0f);
+    for (int i = 0; i < sampleCount; ++i) {
+        vec2 u = hammersley(uint(i), uint(sampleCount));
+        vec3 m = sampleGgxVndf(wo, u, alpha, alpha);
+        vec3 wi = reflect(-wo, m);
+        if (wi.z > 0.0f) {
+            float fw = F_SchlickWeight(dot(wo, m));
+            sum.x += fw * fw * G2_SmithGGXCorrelated(wo, wi, alpha, alpha) / g1;
+        }
+        vec3 wd = sampleCosineHemisphere(u);
+        if (wd.z <= BSDF_COS_EPSILON) continue;
+        float LoH = saturate(dot(wd, normalize(wo + wd)));
+        sum.y += F_SchlickWeight(LoH) * Fd_Burley(NoV, wd.z, LoH, perceptualRoughness) * PI;
+    }
+    return sum / float(sampleCount);
+}
+
 #endif  // PBR_IBL_LUT_INTEGRANDS_GLSL

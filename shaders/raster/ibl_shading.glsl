@@ -234,12 +234,14 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
                                 ? p.msRoughness
                                 : anisotropicAlbedoRoughness(T, B, V, p.alphaX, p.alphaY);
     vec4 dfg = texture(uDfgLut, lutCoord(NoV, albedoRoughness));
-    vec4 coatLut = texture(uCoatLut, lutCoord(NoV, 0.5f));
+    // x: sheen albedo (the same in every row), w: the Burley albedo's Fw-weighted part.
+    vec4 coatLut = texture(uCoatLut, lutCoord(NoV, p.perceptualRoughness));
 
     // Diffuse: Burley / HK directional albedo x irradiance; sheen likewise.
     vec4 dfgDiffuse = texture(uDfgLut, lutCoord(NoV, p.perceptualRoughness));
     float diffuseAlbedo = mix(dfgDiffuse.z, dfgDiffuse.w, p.subsurface);
-    vec3 base = (p.diffuseColor * diffuseAlbedo + p.sheenColor * coatLut.x) * irradiance;
+    // The near-diffuse lobes under a clearcoat: Burley/HK diffuse, sheen and multiple scattering.
+    vec3 broad = (p.diffuseColor * diffuseAlbedo + p.sheenColor * coatLut.x) * irradiance;
 
     // GGX specular [1] and its multiple-scattering lobe [2].
     vec3 dRdx = dFdx(R), dRdy = dFdy(R);
@@ -249,9 +251,9 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
     // uniform), so it takes the cosine-weighted irradiance around N.
     if (p.energyCompensation)
-        specular += p.msFresnel * ggxEnergyLoss(NoV, p.msRoughness) *
-                    diffuseIrradiance(N);
-    base += p.specularWeight * specular;
+        broad += p.specularWeight * p.msFresnel * ggxEnergyLoss(NoV, p.msRoughness) *
+                 diffuseIrradiance(N);
+    vec3 dielectric = vec3(0.0f);
 
     // Transmission: the dielectric's reflection (the GGX lobe above, with the exact Fresnel) and
     // the refracted lookups along a sphere's chords [4].
@@ -286,19 +288,34 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
             sqr(1.0f - F) * F * footprintLobeRadiance(t2, alpha, dFdx(t2), dFdy(t2)) +
             (1.0f - F) * F * F * footprintLobeRadiance(t3, alpha, dFdx(t3), dFdy(t3));
         transmitted *= p.transmissionColor * p.transmissionColor;
-        base += p.transmissionWeight * (lobe * F + transmitted);
+        dielectric = p.transmissionWeight * (lobe * F + transmitted);
     }
 
 #endif
 
+    vec3 base = broad + p.specularWeight * specular + dielectric;
 #ifndef PBR_NO_CLEARCOAT
     if (p.clearcoat <= 0.0f) return base;
     // Clearcoat: GTR1 read as a spread of GGX lobes (coatLobeRadiance), its albedo from the
-    // LUT, and the base attenuated by 1 - clearcoat F_coat(NoV).
+    // LUT.
     vec2 coatAlbedo = texture(uCoatLut, lutCoord(NoV, clearcoatGloss)).xy;
     vec3 coat = p.clearcoat * coatAlbedo.y *
                 coatLobeRadiance(R, p.clearcoatAlpha, dRdx, dRdy);
-    return coat + (1.0f - p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV)) * base;
+    // The base under it keeps 1 - clearcoat F_coat(LoH) per direction pair (bsdf.glsl), whose
+    // average over each lobe the coat LUT's Fw-weighted albedos give (integrateCoatAttenuation):
+    // with F_coat = F0c + (1 - F0c) Fw, the GGX lobe keeps (1 - c F0c)(F0 A + B) - c (1 - F0c)
+    // (F0 (B - x) + x), the broad lobes the Burley lobe's fraction. The view's F_coat(NoV) that
+    // this replaces left car_paint's grazing ring 17% dark under the furnace (car_paint relMAE
+    // studio/outdoor/furnace 0.158/0.088/0.027 -> 0.142/0.080/0.008). The dielectric keeps
+    // F_coat(NoV) (no preset has both).
+    float keep = 1.0f - p.clearcoat * CLEARCOAT_F0;
+    float lose = p.clearcoat * (1.0f - CLEARCOAT_F0);
+    float coatSpecular = texture(uCoatLut, lutCoord(NoV, albedoRoughness)).z;
+    vec3 specularKept = lobe * (keep * (p.specularF0 * dfg.x + dfg.y) -
+                                lose * (p.specularF0 * (dfg.y - coatSpecular) + coatSpecular));
+    float broadKept = keep - lose * coatLut.w / max(dfgDiffuse.z, 1e-6f);
+    return coat + broadKept * broad + p.specularWeight * specularKept +
+           (1.0f - p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV)) * dielectric;
 #else
     return base;
 #endif

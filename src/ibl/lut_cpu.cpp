@@ -24,8 +24,9 @@ CpuLuts computeLutsCpu(const LutSettings& settings) {
             glm::vec3 diffuse = shading::integrateDiffuseAlbedos(x, y, settings.samples);
             size_t k = static_cast<size_t>(j * n + i);
             luts.dfg[k] = glm::vec4(dfg, diffuse.x, diffuse.y);
-            luts.coat[k] = glm::vec4(
-                diffuse.z, shading::integrateClearcoatAlbedo(x, y, settings.samples), 0.0f, 1.0f);
+            luts.coat[k] =
+                glm::vec4(diffuse.z, shading::integrateClearcoatAlbedo(x, y, settings.samples),
+                          shading::integrateCoatAttenuation(x, y, settings.samples));
         }
     }
     return luts;

@@ -1,8 +1,8 @@
 // luts.h — the split-sum lookup tables (DFG scale/bias, diffuse/subsurface/sheen albedos,
-// clearcoat albedo) on the GPU (lut.frag) and on the CPU from the same shared integrands
-// (shaders/ibl/lut_integrands.glsl). Layout: see lut.frag; row j = j / (size - 1) in
-// perceptual roughness (clearcoatGloss for the coat channel), column i = (i + 0.5) / size in NoV
-// (lut_integrands.glsl: lutRoughness, lutNoV).
+// clearcoat albedo and what the coat takes from the base) on the GPU (lut.frag) and on the CPU
+// from the same shared integrands (shaders/ibl/lut_integrands.glsl). Layout: see lut.frag; row
+// j = j / (size - 1) in perceptual roughness (clearcoatGloss for the clearcoat albedo channel),
+// column i = (i + 0.5) / size in NoV (lut_integrands.glsl: lutRoughness, lutNoV).
 #pragma once
 
 #include <vector>

@@ -5,10 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include "core/shading.h"
 #include "gl/context.h"
 #include "ibl/luts.h"
 #include "ibl/ms_texture.h"
 #include "ibl/readback.h"
+
+namespace pbr::shading {
+#include "ibl/lut_integrands.glsl"
+}  // namespace pbr::shading
 
 namespace pbr::test {
 namespace {
@@ -81,6 +86,60 @@ TEST(Luts, ShippedSampleCountIsConverged) {
     // Measured 4.2e-3; 5e-3 is a sixth of the accuracy
     // budget against the tracer (0.03).
     EXPECT_LT(worst, 5e-3f);
+}
+
+// The coat LUT's Fw-weighted albedos give what a clearcoat leaves of the base lobes as
+// ibl_shading.glsl combines them, against a 65536-point estimate of the shared BSDF's own
+// integral of (1 - clearcoat F_coat(LoH)) f cos (bsdf.glsl's layering), at texel centres so that
+// only the table's sample count differs.
+TEST(Luts, CoatAttenuationMatchesTheSharedBsdf) {
+    using namespace shading;
+    const ibl::CpuLuts& luts = ibl::builtinLuts();
+    const int n = luts.size, samples = 65536;
+    const float clearcoat = 1.0f, keep = 1.0f - clearcoat * CLEARCOAT_F0,
+                lose = clearcoat * (1.0f - CLEARCOAT_F0);
+    float worstSpecular = 0.0f, worstDiffuse = 0.0f;
+    for (int j : {6, 13, 20, 28}) {
+        for (int i : {1, 5, 12, 24, 31}) {
+            float NoV = lutNoV(i, n), roughness = lutRoughness(j, n);
+            float alpha = std::max(roughness * roughness, GGX_ALPHA_MIN);
+            glm::vec4 dfg = luts.dfg[static_cast<size_t>(j * n + i)];
+            glm::vec4 coat = luts.coat[static_cast<size_t>(j * n + i)];
+            vec3 wo = lutViewDirection(NoV);
+            const float f0 = 0.3f;
+            double specular = 0.0, diffuse = 0.0;
+            for (int k = 0; k < samples; ++k) {
+                vec2 u = hammersley(uint(k), uint(samples));
+                vec3 wi = reflect(-wo, sampleGgxVndf(wo, u, alpha, alpha));
+                if (wi.z > 0.0f) {
+                    float LoH = halfAngleCosine(wo, wi);
+                    float f = evalSpecularGGX(wo, wi, normalize(wo + wi), vec3(f0), alpha, alpha).x;
+                    specular +=
+                        static_cast<double>((1.0f - clearcoat * F_Schlick(CLEARCOAT_F0, LoH)) * f *
+                                            wi.z / pdfSpecularVndf(wo, wi, alpha, alpha));
+                }
+                vec3 wd = sampleCosineHemisphere(u);
+                if (wd.z <= BSDF_COS_EPSILON) continue;
+                float LoH = saturate(dot(wd, normalize(wo + wd)));
+                diffuse += static_cast<double>((1.0f - clearcoat * F_Schlick(CLEARCOAT_F0, LoH)) *
+                                               Fd_Burley(NoV, wd.z, LoH, roughness) * PI);
+            }
+            float specularLut =
+                keep * (f0 * dfg.x + dfg.y) - lose * (f0 * (dfg.y - coat.z) + coat.z);
+            float diffuseLut = keep * dfg.z - lose * coat.w;
+            worstSpecular = std::max(
+                worstSpecular, std::abs(specularLut - static_cast<float>(specular / samples)));
+            worstDiffuse = std::max(worstDiffuse,
+                                    std::abs(diffuseLut - static_cast<float>(diffuse / samples)));
+        }
+    }
+    std::printf("max |LUT - estimate| of the coated GGX / Burley albedo: %.3g / %.3g\n",
+                static_cast<double>(worstSpecular), static_cast<double>(worstDiffuse));
+    // Measured 1.1e-3 / 1.0e-3 (the table's 256 points against 65536); 3e-3 is under the 256-point
+    // DFG error (4.2e-3, ShippedSampleCountIsConverged). The view's 1 - F_coat(NoV) that the
+    // table replaced is 0.21 / 1.02 off here (grazing texels).
+    EXPECT_LT(worstSpecular, 3e-3f);
+    EXPECT_LT(worstDiffuse, 3e-3f);
 }
 
 }  // namespace
