@@ -199,7 +199,7 @@ int rings(const Args& a) {
     renderer.setEnvironment(loadEnvironment(a.names[1]));
     renderer.setModel(loadModel("sphere"));
     raster::RenderSettings settings;
-    settings.supersample = 2;  // as measureTable
+    settings.supersample = 4;  // as measureTable
     Image raster = renderer.render(scene, settings);
     Image reference = loadImage(referencePath(a.refs, a.names[0], a.names[1]));
     constexpr int kRings = 10;  // ring k: NoV in [k / 10, (k + 1) / 10); the edge pixels first

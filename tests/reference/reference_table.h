@@ -18,8 +18,12 @@ struct TableRow {
 // Renders every preset under every environment with one OSMesa context and one Renderer per
 // environment (the IBL precompute runs once per map), reads the references from `refsDir`.
 // `supersample` as raster::RenderSettings (edges get 4 x supersample^2 samples, closer to the
-// tracer's box-filtered pixels).
-std::vector<TableRow> measureTable(const std::filesystem::path& refsDir, int supersample = 2);
+// tracer's box-filtered pixels). 4 rather than 2: the 16 coverage samples of 2 left each
+// silhouette pixel's coverage up to 1/32 off, and under the furnace the background (1) is far
+// brighter than a dark sphere (rubber furnace 0.0144 -> 0.0107; chrome studio/outdoor 0.027/0.041
+// -> 0.020/0.024, glass outdoor 0.055 -> 0.030 where a mirror's pixel footprint matters; table
+// CPU time 3.8 -> 6.0 s).
+std::vector<TableRow> measureTable(const std::filesystem::path& refsDir, int supersample = 4);
 
 // The references' own noise (refs/noise.json: relMAE of each reference against the truth it
 // estimates), by "<preset>_<env>"; empty when the file is missing.
