@@ -8,8 +8,8 @@
 // [4] The transmitted lookups follow the chords of a sphere (Filament's "solid sphere" idea,
 //     with the exact exit normal and internal reflections).
 // [5] Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", sec. 4.9.3 and listing 26: the
-//     dominant direction of the Disney diffuse lobe. (Their specular dominant direction,
-//     listing 22, was measured too: it raised relMAE against the tracer on 6 of 8 opaque presets.)
+//     dominant direction of the Disney diffuse lobe; listing 22, the specular one, only for rough
+//     lobes (specularLean).
 // Includers define msTableTexel and include shared/bsdf.glsl first. PBR_NO_CLEARCOAT and
 // PBR_NO_TRANSMISSION leave out those lobes' code for materials without them (llvmpipe
 // executes both sides of a branch; raster/renderer.cpp compiles one program per variant).
@@ -92,9 +92,10 @@ vec3 diffuseDominantDirection(vec3 N, vec3 V, float NoV, float alpha) {
 // dRdx, dRdy: R's change over the fragment (dFdx, dFdy), whose box footprint joins C.
 const float kLobeTapSpread = 0.6f;
 const int kMaxLobeTaps = 8;
+// lean: the lobe's axis is normalize(mix(N, R, lean)) (specularLean; 1 reads about R).
 vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alphaX, float alphaY,
-                           vec3 dRdx, vec3 dRdy) {
-    vec3 R = reflect(-V, N);
+                           vec3 dRdx, vec3 dRdy, float lean) {
+    vec3 R = normalize(mix(N, reflect(-V, N), lean));
     vec3 along = V - N * NoV;
     float len2 = dot(along, along);
     along = len2 > 1e-8f ? along * inversesqrt(len2) : T;
@@ -223,6 +224,27 @@ float anisotropicAlbedoRoughness(vec3 T, vec3 B, vec3 V, float alphaX, float alp
     return sqrt(sqrt(mix(rms2, projected2, kAnisoProjectedWeight)));
 }
 
+// A rough GGX lobe, cut by the horizon and masked toward it, leans from R toward N: Frostbite's
+// fitted dominant direction [5, listing 22], lean = (1 - a)(sqrt(1 - a) + a) for GGX alpha a.
+// Fitted for F = 1, it fits the F0 A part of the split sum, not Schlick's grazing B part, which
+// leans the other way, so it is weighted by (F0 A / (F0 A + B))^2, faded in between perceptual
+// roughness 0.5 and 0.7 (the sharper lobes, read as ellipses, lost accuracy with it) and taken
+// kSpecularLeanStrength of the way. Measured relMAE studio/outdoor:
+//   unweighted, every roughness: rough_aluminium 0.219/0.172 -> 0.186/0.076, but copper
+//     0.212/0.056 -> 0.240/0.067, polished_gold 0.136/0.070 -> 0.166/0.078, rubber 0.085/0.091
+//     -> 0.126/0.067;
+//   as here at strength 1 / 0.75 / 0.5: rough_aluminium 0.181/0.112, 0.186/0.127, 0.194/0.142;
+//     rubber 0.091/0.049, 0.086/0.053, 0.085/0.065; velvet (0.125/0.088) 0.136/0.097,
+//     0.133/0.094, 0.129/0.090; matte_white (0.049/0.024) 0.049/0.020, 0.049/0.021,
+//     0.050/0.022; the presets below roughness 0.5 unchanged. 0.5 keeps velvet within a few
+//     thousandths of where it was.
+const float kSpecularLeanStrength = 0.5f;
+float specularLean(float alpha, float perceptualRoughness, float f0A, float B) {
+    float lean = (1.0f - alpha) * (sqrt(1.0f - alpha) + alpha);
+    float weight = sqr(f0A / max(f0A + B, 1e-6f)) * smoothstep(0.5f, 0.7f, perceptualRoughness);
+    return mix(1.0f, lean, kSpecularLeanStrength * weight);
+}
+
 vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss) {
     float NoV = clamp(dot(N, V), 1e-4f, 1.0f);
     if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * diffuseIrradiance(N);
@@ -246,7 +268,9 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // GGX specular [1] and its multiple-scattering lobe [2].
     vec3 dRdx = dFdx(R), dRdy = dFdy(R);
     // The GGX lobe's radiance, also the transmissive dielectric's reflection (same alphas).
-    vec3 lobe = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy);
+    float lean = specularLean(sqrt(p.alphaX * p.alphaY), p.perceptualRoughness,
+                              luminance(p.specularF0) * dfg.x, dfg.y);
+    vec3 lobe = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy, lean);
     vec3 specular = lobe * (p.specularF0 * dfg.x + dfg.y);
     // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
     // uniform), so it takes the cosine-weighted irradiance around N.
