@@ -8,8 +8,8 @@
 // [4] The transmitted lookups follow the chords of a sphere (Filament's "solid sphere" idea,
 //     with the exact exit normal and internal reflections).
 // [5] Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", sec. 4.9.3 and listing 26: the
-//     dominant direction of the Disney diffuse lobe. (Their specular dominant direction,
-//     listing 22, was measured too: it raised relMAE against the tracer on 6 of 8 opaque presets.)
+//     dominant direction of the Disney diffuse lobe; listing 22, the specular one, only for rough
+//     lobes (specularLean).
 // Includers define msTableTexel and include shared/bsdf.glsl first. PBR_NO_CLEARCOAT and
 // PBR_NO_TRANSMISSION leave out those lobes' code for materials without them (llvmpipe
 // executes both sides of a branch; raster/renderer.cpp compiles one program per variant).
@@ -92,9 +92,10 @@ vec3 diffuseDominantDirection(vec3 N, vec3 V, float NoV, float alpha) {
 // dRdx, dRdy: R's change over the fragment (dFdx, dFdy), whose box footprint joins C.
 const float kLobeTapSpread = 0.6f;
 const int kMaxLobeTaps = 8;
+// lean: the lobe's axis is normalize(mix(N, R, lean)) (specularLean; 1 reads about R).
 vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alphaX, float alphaY,
-                           vec3 dRdx, vec3 dRdy) {
-    vec3 R = reflect(-V, N);
+                           vec3 dRdx, vec3 dRdy, float lean) {
+    vec3 R = normalize(mix(N, reflect(-V, N), lean));
     vec3 along = V - N * NoV;
     float len2 = dot(along, along);
     along = len2 > 1e-8f ? along * inversesqrt(len2) : T;
@@ -203,33 +204,80 @@ vec3 coatLobeRadiance(vec3 R, float alpha, vec3 dRdx, vec3 dRdy) {
     return sum / span;
 }
 
+// The perceptual roughness at which the isotropic DFG table gives anisotropic GGX's directional
+// albedo. Anisotropic GGX (alphaX, alphaY) reflects less than isotropic GGX at their geometric
+// mean (msRoughness), and how much less depends on V's azimuth phi to T. Against the shared
+// single-scattering albedo (F = 1, 64k VNDF samples; brushed_steel alphas 0.232/0.065, geometric
+// mean 0.122), E(NoV = 0.5) is 0.903/0.921/0.952 at phi = 0/45/90 degrees, isotropic E at the
+// geometric mean 0.954 and at the rms alpha 0.919; the projected alpha along V (cos^2 alphaX^2 +
+// sin^2 alphaY^2, Heitz 2014 sec. 5.2) swings too far. alpha^2 is read between the rms alpha^2
+// and the projected one, kAnisoProjectedWeight of the way (brushed_steel furnace relMAE
+// 0.0130/0.0101/0.0090/0.0106/0.0142 at 0/0.15/0.3/0.5/0.7; 0.0335 at the geometric mean;
+// studio/outdoor 0.405/0.091 -> 0.397/0.093). Isotropic lobes give their own roughness.
+const float kAnisoProjectedWeight = 0.3f;
+float anisotropicAlbedoRoughness(vec3 T, vec3 B, vec3 V, float alphaX, float alphaY) {
+    vec2 azimuth = vec2(dot(V, T), dot(V, B));
+    float len2 = dot(azimuth, azimuth);
+    vec2 c2 = len2 > 1e-8f ? azimuth * azimuth / len2 : vec2(0.5f);
+    float projected2 = c2.x * alphaX * alphaX + c2.y * alphaY * alphaY;
+    float rms2 = 0.5f * (alphaX * alphaX + alphaY * alphaY);
+    return sqrt(sqrt(mix(rms2, projected2, kAnisoProjectedWeight)));
+}
+
+// A rough GGX lobe, cut by the horizon and masked toward it, leans from R toward N: Frostbite's
+// fitted dominant direction [5, listing 22], lean = (1 - a)(sqrt(1 - a) + a) for GGX alpha a.
+// Fitted for F = 1, it fits the F0 A part of the split sum, not Schlick's grazing B part, which
+// leans the other way, so it is weighted by (F0 A / (F0 A + B))^2, faded in between perceptual
+// roughness 0.5 and 0.7 (the sharper lobes, read as ellipses, lost accuracy with it) and taken
+// kSpecularLeanStrength of the way. Measured relMAE studio/outdoor:
+//   unweighted, every roughness: rough_aluminium 0.219/0.172 -> 0.186/0.076, but copper
+//     0.212/0.056 -> 0.240/0.067, polished_gold 0.136/0.070 -> 0.166/0.078, rubber 0.085/0.091
+//     -> 0.126/0.067;
+//   as here at strength 1 / 0.75 / 0.5: rough_aluminium 0.181/0.112, 0.186/0.127, 0.194/0.142;
+//     rubber 0.091/0.049, 0.086/0.053, 0.085/0.065; velvet (0.125/0.088) 0.136/0.097,
+//     0.133/0.094, 0.129/0.090; matte_white (0.049/0.024) 0.049/0.020, 0.049/0.021,
+//     0.050/0.022; the presets below roughness 0.5 unchanged. 0.5 keeps velvet within a few
+//     thousandths of where it was.
+const float kSpecularLeanStrength = 0.5f;
+float specularLean(float alpha, float perceptualRoughness, float f0A, float B) {
+    float lean = (1.0f - alpha) * (sqrt(1.0f - alpha) + alpha);
+    float weight = sqr(f0A / max(f0A + B, 1e-6f)) * smoothstep(0.5f, 0.7f, perceptualRoughness);
+    return mix(1.0f, lean, kSpecularLeanStrength * weight);
+}
+
 vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss) {
     float NoV = clamp(dot(N, V), 1e-4f, 1.0f);
     if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * diffuseIrradiance(N);
     vec3 irradiance = diffuseIrradiance(
         diffuseDominantDirection(N, V, NoV, sqr(p.perceptualRoughness)));
 
-    float roughness = p.msRoughness;
     vec3 R = reflect(-V, N);
-    vec4 dfg = texture(uDfgLut, lutCoord(NoV, roughness));
-    vec4 coatLut = texture(uCoatLut, lutCoord(NoV, 0.5f));
+    float albedoRoughness = p.alphaX == p.alphaY
+                                ? p.msRoughness
+                                : anisotropicAlbedoRoughness(T, B, V, p.alphaX, p.alphaY);
+    vec4 dfg = texture(uDfgLut, lutCoord(NoV, albedoRoughness));
+    // x: sheen albedo (the same in every row), w: the Burley albedo's Fw-weighted part.
+    vec4 coatLut = texture(uCoatLut, lutCoord(NoV, p.perceptualRoughness));
 
     // Diffuse: Burley / HK directional albedo x irradiance; sheen likewise.
     vec4 dfgDiffuse = texture(uDfgLut, lutCoord(NoV, p.perceptualRoughness));
     float diffuseAlbedo = mix(dfgDiffuse.z, dfgDiffuse.w, p.subsurface);
-    vec3 base = (p.diffuseColor * diffuseAlbedo + p.sheenColor * coatLut.x) * irradiance;
+    // The near-diffuse lobes under a clearcoat: Burley/HK diffuse, sheen and multiple scattering.
+    vec3 broad = (p.diffuseColor * diffuseAlbedo + p.sheenColor * coatLut.x) * irradiance;
 
     // GGX specular [1] and its multiple-scattering lobe [2].
     vec3 dRdx = dFdx(R), dRdy = dFdy(R);
     // The GGX lobe's radiance, also the transmissive dielectric's reflection (same alphas).
-    vec3 lobe = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy);
+    float lean = specularLean(sqrt(p.alphaX * p.alphaY), p.perceptualRoughness,
+                              luminance(p.specularF0) * dfg.x, dfg.y);
+    vec3 lobe = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy, lean);
     vec3 specular = lobe * (p.specularF0 * dfg.x + dfg.y);
     // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
     // uniform), so it takes the cosine-weighted irradiance around N.
     if (p.energyCompensation)
-        specular += p.msFresnel * ggxEnergyLoss(NoV, p.msRoughness) *
-                    diffuseIrradiance(N);
-    base += p.specularWeight * specular;
+        broad += p.specularWeight * p.msFresnel * ggxEnergyLoss(NoV, p.msRoughness) *
+                 diffuseIrradiance(N);
+    vec3 dielectric = vec3(0.0f);
 
     // Transmission: the dielectric's reflection (the GGX lobe above, with the exact Fresnel) and
     // the refracted lookups along a sphere's chords [4].
@@ -264,19 +312,34 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
             sqr(1.0f - F) * F * footprintLobeRadiance(t2, alpha, dFdx(t2), dFdy(t2)) +
             (1.0f - F) * F * F * footprintLobeRadiance(t3, alpha, dFdx(t3), dFdy(t3));
         transmitted *= p.transmissionColor * p.transmissionColor;
-        base += p.transmissionWeight * (lobe * F + transmitted);
+        dielectric = p.transmissionWeight * (lobe * F + transmitted);
     }
 
 #endif
 
+    vec3 base = broad + p.specularWeight * specular + dielectric;
 #ifndef PBR_NO_CLEARCOAT
     if (p.clearcoat <= 0.0f) return base;
     // Clearcoat: GTR1 read as a spread of GGX lobes (coatLobeRadiance), its albedo from the
-    // LUT, and the base attenuated by 1 - clearcoat F_coat(NoV).
+    // LUT.
     vec2 coatAlbedo = texture(uCoatLut, lutCoord(NoV, clearcoatGloss)).xy;
     vec3 coat = p.clearcoat * coatAlbedo.y *
                 coatLobeRadiance(R, p.clearcoatAlpha, dRdx, dRdy);
-    return coat + (1.0f - p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV)) * base;
+    // The base under it keeps 1 - clearcoat F_coat(LoH) per direction pair (bsdf.glsl), whose
+    // average over each lobe the coat LUT's Fw-weighted albedos give (integrateCoatAttenuation):
+    // with F_coat = F0c + (1 - F0c) Fw, the GGX lobe keeps (1 - c F0c)(F0 A + B) - c (1 - F0c)
+    // (F0 (B - x) + x), the broad lobes the Burley lobe's fraction. The view's F_coat(NoV) that
+    // this replaces left car_paint's grazing ring 17% dark under the furnace (car_paint relMAE
+    // studio/outdoor/furnace 0.158/0.088/0.027 -> 0.142/0.080/0.008). The dielectric keeps
+    // F_coat(NoV) (no preset has both).
+    float keep = 1.0f - p.clearcoat * CLEARCOAT_F0;
+    float lose = p.clearcoat * (1.0f - CLEARCOAT_F0);
+    float coatSpecular = texture(uCoatLut, lutCoord(NoV, albedoRoughness)).z;
+    vec3 specularKept = lobe * (keep * (p.specularF0 * dfg.x + dfg.y) -
+                                lose * (p.specularF0 * (dfg.y - coatSpecular) + coatSpecular));
+    float broadKept = keep - lose * coatLut.w / max(dfgDiffuse.z, 1e-6f);
+    return coat + broadKept * broad + p.specularWeight * specularKept +
+           (1.0f - p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV)) * dielectric;
 #else
     return base;
 #endif
