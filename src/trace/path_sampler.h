@@ -107,17 +107,61 @@ inline float reversedToFloat(uint32_t x) {
 
 }  // namespace sobol
 
-class PathSampler {
+// The per-request seeds of one pixel: they depend on the pixel's seed and the request number
+// only, not on the sample index, so a pixel's samples share one table, filled as far as its
+// samples have reached (three hashes per request once per pixel and pass, instead of once per
+// sample; a pass of one sample per pixel costs what it did without the table).
+class PixelSeeds {
   public:
-    // QMC for the first kQmcRequests requests (camera position, then five per bounce: two 2D
+    // QMC for the first kQmcRequests requests (camera position, then four per bounce: two 2D
     // for the environment sample, one 1D for the lobe, one 2D for the direction, ...).
     static constexpr uint32_t kQmcRequests = 12;
 
-    PathSampler(uint64_t pixelSeed, uint32_t sampleIndex)
-        : pixelSeed_(uint32_t(pixelSeed ^ (pixelSeed >> 32))),
+    explicit PixelSeeds(uint64_t pixelSeed)
+        : rngSeed_(pixelSeed), folded_(uint32_t(pixelSeed ^ (pixelSeed >> 32))) {}
+
+    // Request i's seeds (i < kQmcRequests, counted from 0): the shuffle's, then the x and y
+    // scrambles'.
+    glm::uvec3 request(uint32_t i) {
+        if (i >= filled_) fill(i);
+        return request_[i];
+    }
+    uint64_t rngSeed() const { return rngSeed_; }
+
+  private:
+    // Out of line: after a pixel's first sample the table holds what the next ones ask for.
+    [[gnu::noinline]] void fill(uint32_t i) {
+        for (; filled_ <= i; ++filled_) {
+            uint32_t seed = sobol::hash32(folded_ + 0x9e3779b9u * (filled_ + 1u));
+            request_[filled_] =
+                glm::uvec3(seed, sobol::hashCombine(seed, 1u), sobol::hashCombine(seed, 2u));
+        }
+    }
+
+    uint64_t rngSeed_;
+    uint32_t folded_;
+    uint32_t filled_ = 0;
+    std::array<glm::uvec3, kQmcRequests> request_;
+};
+
+class PathSampler {
+  public:
+    static constexpr uint32_t kQmcRequests = PixelSeeds::kQmcRequests;
+
+    // `pixel` must outlive the sampler (the tracer builds one per pixel and pass, and draws its
+    // samples one after the other).
+    PathSampler(PixelSeeds& pixel, uint32_t sampleIndex)
+        : seeds_(&pixel),
           reversedIndex_(sobol::reverseBits(sampleIndex)),
-          rngSeed_(pixelSeed),
           sampleIndex_(sampleIndex) {}
+    // The same sequence with a seed table of its own (tests and one-off callers).
+    PathSampler(uint64_t pixelSeed, uint32_t sampleIndex)
+        : owned_(std::in_place, pixelSeed),
+          seeds_(&*owned_),
+          reversedIndex_(sobol::reverseBits(sampleIndex)),
+          sampleIndex_(sampleIndex) {}
+    PathSampler(const PathSampler&) = delete;
+    PathSampler& operator=(const PathSampler&) = delete;
 
     // Two 32-bit fixed-point coordinates in [0, 2^32).
     glm::uvec2 next2DBits() {
@@ -176,12 +220,8 @@ class PathSampler {
         return glm::uvec2(sobol::laineKarras(index, seeds.y),
                           sobol::laineKarras(sobol::dimension1Unreversed(index), seeds.z));
     }
-    // Request r's seeds (r counted from 1): the shuffle's, then the x and y scrambles'.
-    glm::uvec3 seedsOf(uint32_t r) const {
-        uint32_t seed = sobol::hash32(pixelSeed_ + 0x9e3779b9u * r);
-        return glm::uvec3(seed, sobol::hashCombine(seed, 1u), sobol::hashCombine(seed, 2u));
-    }
-    glm::uvec3 nextSeeds() { return seedsOf(++request_); }
+    // Callers check request_ < kQmcRequests first.
+    glm::uvec3 nextSeeds() { return seeds_->request(request_++); }
     // Seeded on first use: most camera paths (every one that ends within the QMC requests
     // without reaching Russian roulette) never draw from it, and seeding costs two 64-bit
     // hashes. The stream is the same whenever it starts.
@@ -191,12 +231,14 @@ class PathSampler {
     }
     // Out of line: the rare path stays out of the integrator's loop, and GCC's
     // -Wmaybe-uninitialized no longer mistakes the optional's state for unset.
-    [[gnu::noinline]] void seedRng() { rng_.emplace(hashSeed(rngSeed_, sampleIndex_)); }
+    [[gnu::noinline]] void seedRng() { rng_.emplace(hashSeed(seeds_->rngSeed(), sampleIndex_)); }
 
-    uint32_t pixelSeed_;
+    // Empty when the caller holds the table; the sampler points into itself otherwise, hence no
+    // copies.
+    std::optional<PixelSeeds> owned_;
+    PixelSeeds* seeds_;
     uint32_t reversedIndex_;
     uint32_t request_ = 0;
-    uint64_t rngSeed_;
     uint32_t sampleIndex_;
     std::optional<Pcg32> rng_;
 };

@@ -36,9 +36,9 @@ void renderTile(const PathIntegrator<Geometry>& integrator, const FilmContext& f
             const size_t index = size_t(y) * size_t(film.width) + size_t(x);
             glm::dvec3 sum(0.0);
             double sumLum = 0.0, sumSq = 0.0, covered = 0.0;
-            const uint64_t pixelSeed = hashSeed(film.seed, index);
+            PixelSeeds pixelSeeds(hashSeed(film.seed, index));
             for (int s = sampleBegin; s < sampleEnd; ++s) {
-                PathSampler sampler(pixelSeed, uint32_t(s));
+                PathSampler sampler(pixelSeeds, uint32_t(s));
                 // Box filter: a uniform position inside the pixel (centre at +0.5).
                 glm::vec2 jitter = sampler.next2D();
                 float px = float(x) + jitter.x;

@@ -76,6 +76,32 @@ TEST(PathSampler, EachPointIsUniformAcrossPixels) {
     EXPECT_LT(chiSquare(counts1d), 330.5);
 }
 
+TEST(PathSampler, SharedPixelSeedsGiveEachSampleItsOwnSequence) {
+    // The tracer's per-pixel seed table is filled by the samples as they go (each reaching a
+    // different depth); every sample must still draw exactly what a sampler with a table of its
+    // own draws, past the QMC requests into PCG32 too.
+    for (uint64_t pixel = 0; pixel < 20; ++pixel) {
+        PixelSeeds shared(hashSeed(7, pixel));
+        for (uint32_t s = 0; s < 8; ++s) {
+            PathSampler a(shared, s);
+            PathSampler b(hashSeed(7, pixel), s);
+            const uint32_t requests = (s * 5 + uint32_t(pixel)) % 16 + 1;
+            for (uint32_t r = 0; r < requests; ++r) {
+                if (r % 3 == 1) {
+                    ASSERT_EQ(a.next1D(), b.next1D()) << pixel << " " << s << " " << r;
+                } else if (r % 3 == 2) {
+                    PathSampler::BitsAndFloat x = a.nextBitsAndFloat(), y = b.nextBitsAndFloat();
+                    ASSERT_EQ(x.bits, y.bits) << pixel << " " << s << " " << r;
+                    ASSERT_EQ(x.u, y.u) << pixel << " " << s << " " << r;
+                } else {
+                    ASSERT_EQ(a.next2D(), b.next2D()) << pixel << " " << s << " " << r;
+                }
+            }
+            ASSERT_EQ(a.nextIndependent(), b.nextIndependent()) << pixel << " " << s;
+        }
+    }
+}
+
 TEST(PathSampler, ReversedBytesAreReverseBits) {
     Pcg32 rng(3);
     for (int i = 0; i < 100000; ++i) {
