@@ -3,6 +3,7 @@
 // the two (no virtual call per ray); TraceGeometry holds one of them.
 #pragma once
 
+#include <limits>
 #include <memory>
 
 #include <glm/glm.hpp>
@@ -15,6 +16,9 @@ struct Ray {
     glm::vec3 origin;
     glm::vec3 direction;  // unit
 };
+
+// Rays per intersectPacket call (Embree's 8-wide packets).
+constexpr int kRayPacketSize = 8;
 
 // A hit before its shading frame is built (cheap to return from an intersection).
 struct RayHit {
@@ -35,7 +39,15 @@ struct SurfaceFrame {
 // increasing azimuth of equirect.glsl, phi = atan2(x, -z), i.e. dP/dphi ~ (-P.z, 0, P.x): the
 // glTF UV sphere's u runs along that azimuth, so its tangents (along increasing u) agree.
 struct SphereGeometry {
+    // Camera rays per intersectPacket call in the tracer: one, as the analytic test is cheaper
+    // than gathering rays into packets.
+    static constexpr int kCameraRaysPerPacket = 1;
     bool intersect(const Ray& ray, float tMax, RayHit& hit) const;
+    // intersect() of each of `count` (<= kRayPacketSize) rays; found[i] says whether ray i hit.
+    void intersectPacket(const Ray* rays, int count, RayHit* hits, bool* found) const {
+        for (int i = 0; i < count; ++i)
+            found[i] = intersect(rays[i], std::numeric_limits<float>::infinity(), hits[i]);
+    }
     bool occluded(const Ray& ray, float tMax) const;
     SurfaceFrame frame(const Ray& ray, const RayHit& hit) const;
     // Offset of a spawned ray's origin along the geometric normal: float rounding of |P| ~ 1.
@@ -47,12 +59,17 @@ struct SphereGeometry {
 // tangents likewise, then Gram-Schmidt against the shading normal.
 class MeshGeometry {
   public:
+    static constexpr int kCameraRaysPerPacket = kRayPacketSize;
     explicit MeshGeometry(const Mesh& mesh);  // throws pbr::Error for an empty/invalid mesh
     ~MeshGeometry();
     MeshGeometry(const MeshGeometry&) = delete;
     MeshGeometry& operator=(const MeshGeometry&) = delete;
 
     bool intersect(const Ray& ray, float tMax, RayHit& hit) const;
+    // The closest hits of `count` (<= kRayPacketSize) rays with tMax = infinity, traced together
+    // (rtcIntersect8): the camera rays of one pixel share the BVH nodes they visit, so a packet
+    // costs little more than one ray. The same hits as intersect() ray by ray.
+    void intersectPacket(const Ray* rays, int count, RayHit* hits, bool* found) const;
     bool occluded(const Ray& ray, float tMax) const;
     SurfaceFrame frame(const Ray& ray, const RayHit& hit) const;
     float epsilon() const { return epsilon_; }

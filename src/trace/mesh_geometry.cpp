@@ -89,6 +89,47 @@ bool MeshGeometry::intersect(const Ray& ray, float tMax, RayHit& hit) const {
     return true;
 }
 
+void MeshGeometry::intersectPacket(const Ray* rays, int count, RayHit* hits, bool* found) const {
+    constexpr float kInfinity = std::numeric_limits<float>::infinity();
+    if (count == 1) {
+        found[0] = intersect(rays[0], kInfinity, hits[0]);
+        return;
+    }
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    // Camera rays of one pixel: Embree may trace the packet as a whole.
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(32) int valid[kRayPacketSize];
+    RTCRayHit8 packet;
+    for (int i = 0; i < kRayPacketSize; ++i) {
+        const Ray& ray = rays[i < count ? i : 0];
+        valid[i] = i < count ? -1 : 0;
+        packet.ray.org_x[i] = ray.origin.x;
+        packet.ray.org_y[i] = ray.origin.y;
+        packet.ray.org_z[i] = ray.origin.z;
+        packet.ray.dir_x[i] = ray.direction.x;
+        packet.ray.dir_y[i] = ray.direction.y;
+        packet.ray.dir_z[i] = ray.direction.z;
+        packet.ray.tnear[i] = 0.0f;
+        packet.ray.tfar[i] = kInfinity;
+        packet.ray.time[i] = 0.0f;
+        packet.ray.mask[i] = 0xFFFFFFFFu;
+        packet.ray.id[i] = unsigned(i);
+        packet.ray.flags[i] = 0;
+        packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect8(valid, impl_->scene, &context, &packet);
+    for (int i = 0; i < count; ++i) {
+        found[i] = packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+        if (!found[i]) continue;
+        hits[i].t = packet.ray.tfar[i];
+        hits[i].primitive = packet.hit.primID[i];
+        hits[i].u = packet.hit.u[i];
+        hits[i].v = packet.hit.v[i];
+    }
+}
+
 bool MeshGeometry::occluded(const Ray& ray, float tMax) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
