@@ -23,14 +23,24 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
     if (width_ > 0xFFFF || height_ > 0xFFFF)
         throw Error("environment: the image is larger than 65535 texels on a side");
     const size_t n = size_t(width_) * size_t(height_);
-    texels_.resize(n);
+    std::vector<glm::vec3> clean(n);
     for (size_t i = 0; i < n; ++i) {
         glm::vec3 c(equirect.pixels[i]);
         for (int k = 0; k < 3; ++k) c[k] = std::isfinite(c[k]) && c[k] > 0.0f ? c[k] : 0.0f;
-        texels_[i] = c;
+        clean[i] = c;
+    }
+    // The padded copy lookupUv reads: column W repeats column 0 (the wrap in u) and row H
+    // repeats row H - 1 (the clamp in v), so texel (x0 + 1, y0 + 1) needs no wrap or clamp.
+    const size_t stride = size_t(width_) + 1;
+    texels_.resize(stride * (size_t(height_) + 1));
+    for (int y = 0; y <= height_; ++y) {
+        const glm::vec3* row = &clean[size_t(glm::min(y, height_ - 1)) * size_t(width_)];
+        glm::vec3* padded = &texels_[size_t(y) * stride];
+        for (int x = 0; x < width_; ++x) padded[x] = row[x];
+        padded[width_] = row[0];
     }
     std::vector<float> lum(n);
-    for (size_t i = 0; i < n; ++i) lum[i] = shading::luminance(texels_[i]);
+    for (size_t i = 0; i < n; ++i) lum[i] = shading::luminance(clean[i]);
     // Separable (1/8, 3/4, 1/8) filter: along u with wraparound, then along v with clamping,
     // exactly the addressing of lookupUv.
     std::vector<float> rowFiltered(n);
@@ -112,7 +122,15 @@ void EnvironmentMap::packAliasTable(const std::vector<float>& probability,
 glm::vec3 EnvironmentMap::lookupUv(glm::vec2 uv) const {
     float fx = uv.x * float(width_) - 0.5f;
     float fy = uv.y * float(height_) - 0.5f;
-    float x0f = std::floor(fx);
+    // floor(fx) by truncation and one correction where |fx| < 2^23 (every fx a direction gives:
+    // u in [0, 1]), exact there and a third of the instructions of SSE2's inline std::floor.
+    float x0f;
+    if (std::abs(fx) < 8388608.0f) {
+        x0f = float(int(fx));
+        if (x0f > fx) x0f -= 1.0f;
+    } else {
+        x0f = std::floor(fx);
+    }
     float tx = fx - x0f;
     // Wrap in u (any number of periods), clamp in v. Directions give u in [0, 1], so x0 is in
     // [-1, W - 1] and one compare does; the integer division only serves other uv.
@@ -122,15 +140,16 @@ glm::vec3 EnvironmentMap::lookupUv(glm::vec2 uv) const {
         x0 = int(x0f) % width_;
         if (x0 < 0) x0 += width_;
     }
-    int x1 = x0 + 1 == width_ ? 0 : x0 + 1;
     fy = glm::clamp(fy, 0.0f, float(height_ - 1));
     int y0 = int(fy);
-    int y1 = glm::min(y0 + 1, height_ - 1);
     float ty = fy - float(y0);
-    const glm::vec3* r0 = &texels_[size_t(y0) * size_t(width_)];
-    const glm::vec3* r1 = &texels_[size_t(y1) * size_t(width_)];
-    glm::vec3 top = r0[x0] + tx * (r0[x1] - r0[x0]);
-    glm::vec3 bottom = r1[x0] + tx * (r1[x1] - r1[x0]);
+    // The padding (constructor) holds texel x0 + 1 = W as column 0 and row y0 + 1 = H as row
+    // H - 1.
+    const size_t stride = size_t(width_) + 1;
+    const glm::vec3* r0 = &texels_[size_t(y0) * stride + size_t(x0)];
+    const glm::vec3* r1 = r0 + stride;
+    glm::vec3 top = r0[0] + tx * (r0[1] - r0[0]);
+    glm::vec3 bottom = r1[0] + tx * (r1[1] - r1[0]);
     return top + ty * (bottom - top);
 }
 

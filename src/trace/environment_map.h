@@ -69,8 +69,8 @@ class EnvironmentMap {
 
     int width_;
     int height_;
-    std::vector<glm::vec3> texels_;
-    std::vector<float> pdfUv_;  // per texel: density per unit uv area
+    std::vector<glm::vec3> texels_;  // (W + 1) x (H + 1), padded for lookupUv (constructor)
+    std::vector<float> pdfUv_;       // per texel: density per unit uv area
     // Walker's alias table as sample() reads it, packed so that one draw touches one entry
     // (one cache line, where separate probability, alias and density arrays cost three misses): the
     // texel's own and its alias's density and position (x | y << 16; sides are at most
