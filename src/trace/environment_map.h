@@ -20,11 +20,13 @@
 // (rotateY of shared equirect.glsl).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "core/shading.h"
 #include "image/image.h"
 
 namespace pbr::trace {
@@ -83,5 +85,92 @@ class EnvironmentMap {
     std::vector<AliasEntry> aliasTable_;
     void packAliasTable(const std::vector<float>& probability, const std::vector<uint32_t>& alias);
 };
+
+// The per-ray functions are inline: the path integrator's flattened loop takes them in, with
+// no call or EnvironmentSample copy per use.
+inline glm::vec3 EnvironmentMap::lookupUv(glm::vec2 uv) const {
+    float fx = uv.x * float(width_) - 0.5f;
+    float fy = uv.y * float(height_) - 0.5f;
+    // floor(fx) by truncation and one correction where |fx| < 2^23 (every fx a direction gives:
+    // u in [0, 1]), exact there and a third of the instructions of SSE2's inline std::floor.
+    float x0f;
+    if (std::abs(fx) < 8388608.0f) {
+        x0f = float(int(fx));
+        if (x0f > fx) x0f -= 1.0f;
+    } else {
+        x0f = std::floor(fx);
+    }
+    float tx = fx - x0f;
+    // Wrap in u (any number of periods), clamp in v. Directions give u in [0, 1], so x0 is in
+    // [-1, W - 1] and one compare does; the integer division only serves other uv.
+    int x0 = int(x0f);
+    if (x0 < 0) x0 += width_;
+    if (x0 < 0 || x0 >= width_) {
+        x0 = int(x0f) % width_;
+        if (x0 < 0) x0 += width_;
+    }
+    fy = glm::clamp(fy, 0.0f, float(height_ - 1));
+    int y0 = int(fy);
+    float ty = fy - float(y0);
+    // The padding (constructor) holds texel x0 + 1 = W as column 0 and row y0 + 1 = H as row
+    // H - 1.
+    const size_t stride = size_t(width_) + 1;
+    const glm::vec3* r0 = &texels_[size_t(y0) * stride + size_t(x0)];
+    const glm::vec3* r1 = r0 + stride;
+    glm::vec3 top = r0[0] + tx * (r0[1] - r0[0]);
+    glm::vec3 bottom = r1[0] + tx * (r1[1] - r1[0]);
+    return top + ty * (bottom - top);
+}
+
+inline glm::vec3 EnvironmentMap::lookup(glm::vec3 direction) const {
+    return lookupUv(shading::equirectUvFromDirection(direction));
+}
+
+inline EnvironmentSample EnvironmentMap::sample(uint32_t bits, float uAlias, float uX,
+                                                float uY) const {
+    EnvironmentSample s = sampleDirection(bits, uAlias, uX, uY);
+    if (s.pdf > 0.0f) s.radiance = lookupUv(s.uv);
+    return s;
+}
+
+inline EnvironmentSample EnvironmentMap::sampleDirection(uint32_t bits, float uAlias, float uX,
+                                                         float uY) const {
+    EnvironmentSample s;
+    const uint32_t n = uint32_t(aliasTable_.size());
+    const AliasEntry& entry = aliasTable_[(uint64_t(bits) * n) >> 32];
+    const int pick = uAlias >= entry.probability ? 1 : 0;
+    float pdfUv = entry.pdfUv[pick];
+    int x = int(entry.texel[pick] & 0xFFFFu);
+    int y = int(entry.texel[pick] >> 16);
+    glm::vec2 uv((float(x) + uX) / float(width_), (float(y) + uY) / float(height_));
+    float jacobian = shading::equirectSolidAngleDensity(uv.y);
+    s.direction = shading::equirectDirectionFromUv(uv);
+    s.uv = uv;
+    s.radiance = glm::vec3(0.0f);
+    s.pdf = 0.0f;
+    if (!(pdfUv > 0.0f) || !(jacobian > 0.0f)) return s;
+    s.pdf = pdfUv / jacobian;
+    return s;
+}
+
+inline float EnvironmentMap::pdfUv(glm::vec2 uv, float sinTheta) const {
+    int x = glm::clamp(int(uv.x * float(width_)), 0, width_ - 1);
+    int y = glm::clamp(int(uv.y * float(height_)), 0, height_ - 1);
+    float jacobian = shading::equirectSolidAngleDensityFromSin(sinTheta);
+    if (!(jacobian > 0.0f)) return 0.0f;
+    return pdfUv_[size_t(y) * size_t(width_) + size_t(x)] / jacobian;
+}
+
+// sin(theta) of a unit direction is sqrt(x^2 + z^2): no sin(v pi) after the uv mapping.
+inline float EnvironmentMap::pdf(glm::vec3 direction) const {
+    return pdfUv(shading::equirectUvFromDirection(direction),
+                 std::sqrt(direction.x * direction.x + direction.z * direction.z));
+}
+
+inline EnvironmentLookup EnvironmentMap::lookupWithPdf(glm::vec3 direction) const {
+    glm::vec2 uv = shading::equirectUvFromDirection(direction);
+    float sinTheta = std::sqrt(direction.x * direction.x + direction.z * direction.z);
+    return EnvironmentLookup{lookupUv(uv), pdfUv(uv, sinTheta)};
+}
 
 }  // namespace pbr::trace
