@@ -27,11 +27,11 @@ struct FilmContext {
     Background background;
 };
 
-template <class Geometry>
+// kPacket: camera rays per intersectPacket call (1 or Geometry::kCameraRaysPerPacket).
+template <int kPacket, class Geometry>
 void renderTile(const PathIntegrator<Geometry>& integrator, const FilmContext& film, int tileX,
                 int tileY, int sampleBegin, int sampleEnd, glm::dvec3* rgb, double* lum,
                 double* lumSq, double* coverage) {
-    constexpr int kPacket = Geometry::kCameraRaysPerPacket;
     const int x0 = tileX * kTileSize, y0 = tileY * kTileSize;
     const int x1 = std::min(x0 + kTileSize, film.width), y1 = std::min(y0 + kTileSize, film.height);
     for (int y = y0; y < y1; ++y) {
@@ -152,12 +152,19 @@ void ProgressiveTracer::renderRows(int sampleBegin, int sampleEnd) {
     auto worker = [&]() {
         for (int tile = next.fetch_add(1); tile < tileCount; tile = next.fetch_add(1)) {
             int tx = tile % tilesX, ty = tile / tilesX;
+            // Packets only for passes that fill one per pixel: a pass of one or a few samples
+            // (the GUI's, the first passes of `pbrview trace`) costs less ray by ray.
             if (geometry_->sphere)
-                renderTile(sphere, film, tx, ty, sampleBegin, sampleEnd, rgb.data(), lum.data(),
-                           lumSq.data(), coverage.data());
+                renderTile<SphereGeometry::kCameraRaysPerPacket>(sphere, film, tx, ty, sampleBegin,
+                                                                 sampleEnd, rgb.data(), lum.data(),
+                                                                 lumSq.data(), coverage.data());
+            else if (sampleEnd - sampleBegin >= MeshGeometry::kCameraRaysPerPacket)
+                renderTile<MeshGeometry::kCameraRaysPerPacket>(mesh, film, tx, ty, sampleBegin,
+                                                               sampleEnd, rgb.data(), lum.data(),
+                                                               lumSq.data(), coverage.data());
             else
-                renderTile(mesh, film, tx, ty, sampleBegin, sampleEnd, rgb.data(), lum.data(),
-                           lumSq.data(), coverage.data());
+                renderTile<1>(mesh, film, tx, ty, sampleBegin, sampleEnd, rgb.data(), lum.data(),
+                              lumSq.data(), coverage.data());
         }
     };
     const int threads = std::min(resolveThreadCount(options_.threads), tileCount);
