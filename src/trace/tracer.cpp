@@ -27,7 +27,8 @@ struct FilmContext {
     Background background;
 };
 
-// kPacket: camera rays per intersectPacket call (1 or Geometry::kCameraRaysPerPacket).
+// kPacket: camera rays per intersectPacket call (1: intersect() ray by ray, or
+// Geometry::kCameraRaysPerPacket).
 template <int kPacket, class Geometry>
 void renderTile(const PathIntegrator<Geometry>& integrator, const FilmContext& film, int tileX,
                 int tileY, int sampleBegin, int sampleEnd, glm::dvec3* rgb, double* lum,
@@ -40,52 +41,67 @@ void renderTile(const PathIntegrator<Geometry>& integrator, const FilmContext& f
             glm::dvec3 sum(0.0);
             double sumLum = 0.0, sumSq = 0.0, covered = 0.0;
             PixelSeeds pixelSeeds(hashSeed(film.seed, index));
-            // The camera rays of up to kPacket samples at once (one packet), then their paths
-            // one after the other, in sample order.
-            for (int first = sampleBegin; first < sampleEnd; first += kPacket) {
-                const int count = std::min(kPacket, sampleEnd - first);
-                std::array<std::optional<PathSampler>, kPacket> samplers;
-                std::array<Ray, kPacket> rays;
-                std::array<RayHit, kPacket> hits;
-                std::array<bool, kPacket> found;
-                for (int i = 0; i < count; ++i) {
-                    PathSampler& sampler =
-                        samplers[size_t(i)].emplace(pixelSeeds, uint32_t(first + i));
-                    // Box filter: a uniform position inside the pixel (centre at +0.5).
-                    glm::vec2 jitter = sampler.next2D();
-                    float px = float(x) + jitter.x;
-                    float py = float(y) + jitter.y;
-                    rays[size_t(i)] =
-                        Ray{film.camera.eye,
-                            primaryRayDirection(film.camera, px, py, film.width, film.height)};
-                }
-                integrator.geometry->intersectPacket(rays.data(), count, hits.data(), found.data());
-                for (int i = 0; i < count; ++i) {
-                    const Ray& ray = rays[size_t(i)];
-                    glm::vec3 L;
-                    if (found[size_t(i)]) {
-                        L = integrator.radiance(ray, hits[size_t(i)], *samplers[size_t(i)]);
-                        covered += 1.0;
-                    } else {
-                        switch (film.background.kind) {
-                            case BackgroundKind::Color:
-                                L = film.background.color;
-                                break;
-                            case BackgroundKind::Transparent:
-                                L = glm::vec3(0.0f);
-                                break;
-                            default:
-                                L = integrator.environment.radiance(ray.direction);
-                                break;
-                        }
+            auto cameraRay = [&](PathSampler& sampler) {
+                // Box filter: a uniform position inside the pixel (centre at +0.5).
+                glm::vec2 jitter = sampler.next2D();
+                float px = float(x) + jitter.x;
+                float py = float(y) + jitter.y;
+                return Ray{film.camera.eye,
+                           primaryRayDirection(film.camera, px, py, film.width, film.height)};
+            };
+            auto accumulate = [&](const Ray& ray, bool found, const RayHit& hit,
+                                  PathSampler& sampler) {
+                glm::vec3 L;
+                if (found) {
+                    L = integrator.radiance(ray, hit, sampler);
+                    covered += 1.0;
+                } else {
+                    switch (film.background.kind) {
+                        case BackgroundKind::Color:
+                            L = film.background.color;
+                            break;
+                        case BackgroundKind::Transparent:
+                            L = glm::vec3(0.0f);
+                            break;
+                        default:
+                            L = integrator.environment.radiance(ray.direction);
+                            break;
                     }
-                    // A NaN or infinity would poison the pixel for good; such a sample (a
-                    // numerical accident, never seen in the tests) counts as black.
-                    if (!std::isfinite(L.x + L.y + L.z)) L = glm::vec3(0.0f);
-                    sum += glm::dvec3(L);
-                    double l = double(shading::luminance(L));
-                    sumLum += l;
-                    sumSq += l * l;
+                }
+                // A NaN or infinity would poison the pixel for good; such a sample (a numerical
+                // accident, never seen in the tests) counts as black.
+                if (!std::isfinite(L.x + L.y + L.z)) L = glm::vec3(0.0f);
+                sum += glm::dvec3(L);
+                double l = double(shading::luminance(L));
+                sumLum += l;
+                sumSq += l * l;
+            };
+            if constexpr (kPacket == 1) {
+                for (int s = sampleBegin; s < sampleEnd; ++s) {
+                    PathSampler sampler(pixelSeeds, uint32_t(s));
+                    Ray ray = cameraRay(sampler);
+                    RayHit hit;
+                    bool found = integrator.geometry->intersect(
+                        ray, std::numeric_limits<float>::infinity(), hit);
+                    accumulate(ray, found, hit, sampler);
+                }
+            } else {
+                // The camera rays of up to kPacket samples at once (one packet), then their
+                // paths one after the other, in sample order.
+                for (int first = sampleBegin; first < sampleEnd; first += kPacket) {
+                    const int count = std::min(kPacket, sampleEnd - first);
+                    std::array<std::optional<PathSampler>, kPacket> samplers;
+                    std::array<Ray, kPacket> rays;
+                    std::array<RayHit, kPacket> hits;
+                    std::array<bool, kPacket> found;
+                    for (int i = 0; i < count; ++i)
+                        rays[size_t(i)] =
+                            cameraRay(samplers[size_t(i)].emplace(pixelSeeds, uint32_t(first + i)));
+                    integrator.geometry->intersectPacket(rays.data(), count, hits.data(),
+                                                         found.data());
+                    for (int i = 0; i < count; ++i)
+                        accumulate(rays[size_t(i)], found[size_t(i)], hits[size_t(i)],
+                                   *samplers[size_t(i)]);
                 }
             }
             rgb[index] += sum;
