@@ -23,14 +23,24 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
     if (width_ > 0xFFFF || height_ > 0xFFFF)
         throw Error("environment: the image is larger than 65535 texels on a side");
     const size_t n = size_t(width_) * size_t(height_);
-    texels_.resize(n);
+    std::vector<glm::vec3> clean(n);
     for (size_t i = 0; i < n; ++i) {
         glm::vec3 c(equirect.pixels[i]);
         for (int k = 0; k < 3; ++k) c[k] = std::isfinite(c[k]) && c[k] > 0.0f ? c[k] : 0.0f;
-        texels_[i] = c;
+        clean[i] = c;
+    }
+    // The padded copy lookupUv reads: column W repeats column 0 (the wrap in u) and row H
+    // repeats row H - 1 (the clamp in v), so texel (x0 + 1, y0 + 1) needs no wrap or clamp.
+    const size_t stride = size_t(width_) + 1;
+    texels_.resize(stride * (size_t(height_) + 1));
+    for (int y = 0; y <= height_; ++y) {
+        const glm::vec3* row = &clean[size_t(glm::min(y, height_ - 1)) * size_t(width_)];
+        glm::vec3* padded = &texels_[size_t(y) * stride];
+        for (int x = 0; x < width_; ++x) padded[x] = row[x];
+        padded[width_] = row[0];
     }
     std::vector<float> lum(n);
-    for (size_t i = 0; i < n; ++i) lum[i] = shading::luminance(texels_[i]);
+    for (size_t i = 0; i < n; ++i) lum[i] = shading::luminance(clean[i]);
     // Separable (1/8, 3/4, 1/8) filter: along u with wraparound, then along v with clamping,
     // exactly the addressing of lookupUv.
     std::vector<float> rowFiltered(n);
@@ -107,81 +117,6 @@ void EnvironmentMap::packAliasTable(const std::vector<float>& probability,
         e.texel[0] = texel(uint32_t(i));
         e.texel[1] = texel(alias[i]);
     }
-}
-
-glm::vec3 EnvironmentMap::lookupUv(glm::vec2 uv) const {
-    float fx = uv.x * float(width_) - 0.5f;
-    float fy = uv.y * float(height_) - 0.5f;
-    float x0f = std::floor(fx);
-    float tx = fx - x0f;
-    // Wrap in u (any number of periods), clamp in v. Directions give u in [0, 1], so x0 is in
-    // [-1, W - 1] and one compare does; the integer division only serves other uv.
-    int x0 = int(x0f);
-    if (x0 < 0) x0 += width_;
-    if (x0 < 0 || x0 >= width_) {
-        x0 = int(x0f) % width_;
-        if (x0 < 0) x0 += width_;
-    }
-    int x1 = x0 + 1 == width_ ? 0 : x0 + 1;
-    fy = glm::clamp(fy, 0.0f, float(height_ - 1));
-    int y0 = int(fy);
-    int y1 = glm::min(y0 + 1, height_ - 1);
-    float ty = fy - float(y0);
-    const glm::vec3* r0 = &texels_[size_t(y0) * size_t(width_)];
-    const glm::vec3* r1 = &texels_[size_t(y1) * size_t(width_)];
-    glm::vec3 top = r0[x0] + tx * (r0[x1] - r0[x0]);
-    glm::vec3 bottom = r1[x0] + tx * (r1[x1] - r1[x0]);
-    return top + ty * (bottom - top);
-}
-
-glm::vec3 EnvironmentMap::lookup(glm::vec3 direction) const {
-    return lookupUv(shading::equirectUvFromDirection(direction));
-}
-
-EnvironmentSample EnvironmentMap::sample(uint32_t bits, float uAlias, float uX, float uY) const {
-    EnvironmentSample s = sampleDirection(bits, uAlias, uX, uY);
-    if (s.pdf > 0.0f) s.radiance = lookupUv(s.uv);
-    return s;
-}
-
-EnvironmentSample EnvironmentMap::sampleDirection(uint32_t bits, float uAlias, float uX,
-                                                  float uY) const {
-    EnvironmentSample s;
-    const uint32_t n = uint32_t(aliasTable_.size());
-    const AliasEntry& entry = aliasTable_[(uint64_t(bits) * n) >> 32];
-    const int pick = uAlias >= entry.probability ? 1 : 0;
-    float pdfUv = entry.pdfUv[pick];
-    int x = int(entry.texel[pick] & 0xFFFFu);
-    int y = int(entry.texel[pick] >> 16);
-    glm::vec2 uv((float(x) + uX) / float(width_), (float(y) + uY) / float(height_));
-    float jacobian = shading::equirectSolidAngleDensity(uv.y);
-    s.direction = shading::equirectDirectionFromUv(uv);
-    s.uv = uv;
-    s.radiance = glm::vec3(0.0f);
-    s.pdf = 0.0f;
-    if (!(pdfUv > 0.0f) || !(jacobian > 0.0f)) return s;
-    s.pdf = pdfUv / jacobian;
-    return s;
-}
-
-float EnvironmentMap::pdfUv(glm::vec2 uv, float sinTheta) const {
-    int x = glm::clamp(int(uv.x * float(width_)), 0, width_ - 1);
-    int y = glm::clamp(int(uv.y * float(height_)), 0, height_ - 1);
-    float jacobian = shading::equirectSolidAngleDensityFromSin(sinTheta);
-    if (!(jacobian > 0.0f)) return 0.0f;
-    return pdfUv_[size_t(y) * size_t(width_) + size_t(x)] / jacobian;
-}
-
-// sin(theta) of a unit direction is sqrt(x^2 + z^2): no sin(v pi) after the uv mapping.
-float EnvironmentMap::pdf(glm::vec3 direction) const {
-    return pdfUv(shading::equirectUvFromDirection(direction),
-                 std::sqrt(direction.x * direction.x + direction.z * direction.z));
-}
-
-EnvironmentLookup EnvironmentMap::lookupWithPdf(glm::vec3 direction) const {
-    glm::vec2 uv = shading::equirectUvFromDirection(direction);
-    float sinTheta = std::sqrt(direction.x * direction.x + direction.z * direction.z);
-    return EnvironmentLookup{lookupUv(uv), pdfUv(uv, sinTheta)};
 }
 
 }  // namespace pbr::trace

@@ -1,8 +1,10 @@
 #include "trace/tracer.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <thread>
 
 #include "core/camera.h"
@@ -25,7 +27,9 @@ struct FilmContext {
     Background background;
 };
 
-template <class Geometry>
+// kPacket: camera rays per intersectPacket call (1: intersect() ray by ray, or
+// Geometry::kCameraRaysPerPacket).
+template <int kPacket, class Geometry>
 void renderTile(const PathIntegrator<Geometry>& integrator, const FilmContext& film, int tileX,
                 int tileY, int sampleBegin, int sampleEnd, glm::dvec3* rgb, double* lum,
                 double* lumSq, double* coverage) {
@@ -36,19 +40,19 @@ void renderTile(const PathIntegrator<Geometry>& integrator, const FilmContext& f
             const size_t index = size_t(y) * size_t(film.width) + size_t(x);
             glm::dvec3 sum(0.0);
             double sumLum = 0.0, sumSq = 0.0, covered = 0.0;
-            const uint64_t pixelSeed = hashSeed(film.seed, index);
-            for (int s = sampleBegin; s < sampleEnd; ++s) {
-                PathSampler sampler(pixelSeed, uint32_t(s));
+            PixelSeeds pixelSeeds(hashSeed(film.seed, index));
+            auto cameraRay = [&](PathSampler& sampler) {
                 // Box filter: a uniform position inside the pixel (centre at +0.5).
                 glm::vec2 jitter = sampler.next2D();
                 float px = float(x) + jitter.x;
                 float py = float(y) + jitter.y;
-                Ray ray{film.camera.eye,
-                        primaryRayDirection(film.camera, px, py, film.width, film.height)};
-                RayHit hit;
+                return Ray{film.camera.eye,
+                           primaryRayDirection(film.camera, px, py, film.width, film.height)};
+            };
+            auto accumulate = [&](const Ray& ray, bool found, const RayHit& hit,
+                                  PathSampler& sampler) {
                 glm::vec3 L;
-                if (integrator.geometry->intersect(ray, std::numeric_limits<float>::infinity(),
-                                                   hit)) {
+                if (found) {
                     L = integrator.radiance(ray, hit, sampler);
                     covered += 1.0;
                 } else {
@@ -71,6 +75,34 @@ void renderTile(const PathIntegrator<Geometry>& integrator, const FilmContext& f
                 double l = double(shading::luminance(L));
                 sumLum += l;
                 sumSq += l * l;
+            };
+            if constexpr (kPacket == 1) {
+                for (int s = sampleBegin; s < sampleEnd; ++s) {
+                    PathSampler sampler(pixelSeeds, uint32_t(s));
+                    Ray ray = cameraRay(sampler);
+                    RayHit hit;
+                    bool found = integrator.geometry->intersect(
+                        ray, std::numeric_limits<float>::infinity(), hit);
+                    accumulate(ray, found, hit, sampler);
+                }
+            } else {
+                // The camera rays of up to kPacket samples at once (one packet), then their
+                // paths one after the other, in sample order.
+                for (int first = sampleBegin; first < sampleEnd; first += kPacket) {
+                    const int count = std::min(kPacket, sampleEnd - first);
+                    std::array<std::optional<PathSampler>, kPacket> samplers;
+                    std::array<Ray, kPacket> rays;
+                    std::array<RayHit, kPacket> hits;
+                    std::array<bool, kPacket> found;
+                    for (int i = 0; i < count; ++i)
+                        rays[size_t(i)] =
+                            cameraRay(samplers[size_t(i)].emplace(pixelSeeds, uint32_t(first + i)));
+                    integrator.geometry->intersectPacket(rays.data(), count, hits.data(),
+                                                         found.data());
+                    for (int i = 0; i < count; ++i)
+                        accumulate(rays[size_t(i)], found[size_t(i)], hits[size_t(i)],
+                                   *samplers[size_t(i)]);
+                }
             }
             rgb[index] += sum;
             lum[index] += sumLum;
@@ -136,12 +168,19 @@ void ProgressiveTracer::renderRows(int sampleBegin, int sampleEnd) {
     auto worker = [&]() {
         for (int tile = next.fetch_add(1); tile < tileCount; tile = next.fetch_add(1)) {
             int tx = tile % tilesX, ty = tile / tilesX;
+            // Packets only for passes that fill one per pixel: a pass of one or a few samples
+            // (the GUI's, the first passes of `pbrview trace`) costs less ray by ray.
             if (geometry_->sphere)
-                renderTile(sphere, film, tx, ty, sampleBegin, sampleEnd, rgb.data(), lum.data(),
-                           lumSq.data(), coverage.data());
+                renderTile<SphereGeometry::kCameraRaysPerPacket>(sphere, film, tx, ty, sampleBegin,
+                                                                 sampleEnd, rgb.data(), lum.data(),
+                                                                 lumSq.data(), coverage.data());
+            else if (sampleEnd - sampleBegin >= MeshGeometry::kCameraRaysPerPacket)
+                renderTile<MeshGeometry::kCameraRaysPerPacket>(mesh, film, tx, ty, sampleBegin,
+                                                               sampleEnd, rgb.data(), lum.data(),
+                                                               lumSq.data(), coverage.data());
             else
-                renderTile(mesh, film, tx, ty, sampleBegin, sampleEnd, rgb.data(), lum.data(),
-                           lumSq.data(), coverage.data());
+                renderTile<1>(mesh, film, tx, ty, sampleBegin, sampleEnd, rgb.data(), lum.data(),
+                              lumSq.data(), coverage.data());
         }
     };
     const int threads = std::min(resolveThreadCount(options_.threads), tileCount);
