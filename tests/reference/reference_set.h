@@ -24,11 +24,12 @@ std::filesystem::path referencePath(const std::filesystem::path& dir, const std:
                                     const std::string& environment);
 
 // Samples per pixel of the committed references, and their seed.
-// 2048: the studio and outdoor maps have small, very bright lights, and on this 2-core machine
-// (shared) 36 references at 2048 spp take about half an hour; refs/noise.json gives each
-// reference's own measured noise (relMAE against the truth it estimates), to read next to the
-// table's numbers.
-constexpr int kReferenceSpp = 2048;
+// 8192: the studio and outdoor maps have small, very bright lights. The earlier 2048-spp set
+// (traced by an earlier sampler) had noise relMAE 0.014-0.022 studio/outdoor and up to 0.009
+// under the furnace, most of the 0.01 target; at 8192 spp it is 0.0001-0.008 (glass studio
+// 0.029: its caustics). The 36 take about 33 minutes on this 2-core machine. refs/noise.json gives each reference's own measured noise (relMAE against the truth it
+// estimates), to read next to the table's numbers.
+constexpr int kReferenceSpp = 8192;
 constexpr uint64_t kReferenceSeed = 1;
 
 struct Budget {

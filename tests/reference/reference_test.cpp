@@ -1,6 +1,6 @@
 // The rasterizer against the path tracer (the claim pbrview exists to prove): every preset under
 // studio, outdoor and furnace on the canonical scene, relMAE over covered pixels against the
-// committed 2048-spp references, each held to its budget in budgets.json. The whole table is
+// committed 8192-spp references, each held to its budget in budgets.json. The whole table is
 // printed (and written to BUILD/tests/reference/table.md). A second test re-traces a sample of
 // the references, so that committed files cannot drift from the tracer unnoticed.
 #include <gtest/gtest.h>
@@ -62,13 +62,13 @@ struct Sample {
 
 TEST(ReferenceFiles, SampleAgreesWithAFreshTrace) {
     // Low-noise configurations, so that 128 spp (about a second each) already tells. Measured
-    // (seed 77, 2026-12-13): matte_white/furnace relMAE 0.0135, mean ratio 1.0002; chrome/studio
-    // relMAE 0.0095, mean ratio 1.0039. Bounds 1.5x the measured relMAE (the fresh trace's own
-    // noise dominates it); the mean bounds 1.5x the measured offset, and no tighter than 0.001
-    // (6 sigma of a 10767-pixel mean of 1.7 % per-pixel noise).
+    // against the 8192-spp references (seed 77, 2026-12-13): matte_white/furnace relMAE 0.0125,
+    // mean ratio 1.0002; chrome/studio relMAE 0.0073, mean ratio 0.9989. Bounds 1.5x the measured
+    // relMAE (the fresh trace's own noise dominates it); the mean bounds 1.5x the measured
+    // offset, and no tighter than 0.001 (6 sigma of a 10767-pixel mean of 1.7 % per-pixel noise).
     const Sample samples[] = {
-        {"matte_white", "furnace", 0.02, 0.001},
-        {"chrome", "studio", 0.015, 0.006},
+        {"matte_white", "furnace", 0.019, 0.001},
+        {"chrome", "studio", 0.011, 0.0017},
     };
     for (const Sample& s : samples) {
         Scene scene = canonicalScene(s.preset, s.env);
