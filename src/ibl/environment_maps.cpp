@@ -257,18 +257,23 @@ void allocateEnvironmentTextures(EnvironmentMaps& maps) {
     maps.irradiance = cubeTexture(maps.irradianceSize, 1);
 }
 
+EnvironmentMaps bakeLayout(int width, int height, const IblSettings& settings) {
+    EnvironmentMaps maps;
+    maps.width = width;
+    maps.height = height;
+    maps.cubeSize = settings.cubeSize;
+    maps.prefilterSize = settings.prefilterSize;
+    maps.prefilterLevels = std::min(settings.prefilterLevels, mipCount(settings.prefilterSize));
+    maps.irradianceSize = settings.irradianceSize;
+    return maps;
+}
+
 EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& settings,
                                BakeTimings* timings) const {
     if (equirect.width < 2 || equirect.height < 1 ||
         equirect.pixels.size() != static_cast<size_t>(equirect.width) * equirect.height)
         throw Error("environment image is empty or malformed");
-    EnvironmentMaps maps;
-    maps.width = equirect.width;
-    maps.height = equirect.height;
-    maps.cubeSize = settings.cubeSize;
-    maps.prefilterSize = settings.prefilterSize;
-    maps.prefilterLevels = std::min(settings.prefilterLevels, mipCount(settings.prefilterSize));
-    maps.irradianceSize = settings.irradianceSize;
+    EnvironmentMaps maps = bakeLayout(equirect.width, equirect.height, settings);
     BakeTimings unused;
     BakeTimings& times = timings ? *timings : unused;
     times.prefilter.clear();

@@ -56,6 +56,11 @@ struct EnvironmentMaps {
     int cubeSize = 0, prefilterSize = 0, prefilterLevels = 0, irradianceSize = 0;
 };
 
+// The sizes bake() gives an equirect of `width` x `height` baked with `settings` (no textures):
+// the one place that clamps prefilterLevels to the mip chain, so that the IBL cache's check of an
+// entry's header (ibl_cache.cpp) demands exactly what a bake would have written.
+EnvironmentMaps bakeLayout(int width, int height, const IblSettings& settings);
+
 // Creates the equirect, prefiltered and irradiance textures of `maps` (storage and sampling
 // parameters) for the sizes it holds: what bake() fills, and what the IBL cache (ibl_cache.h)
 // uploads a stored bake into, so that a cached environment samples exactly as a baked one.

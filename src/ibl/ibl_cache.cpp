@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -97,6 +98,27 @@ std::string glString(GLenum name) {
     return text ? reinterpret_cast<const char*>(text) : "";
 }
 
+// "ibl-" + Hash128::hex() (32 lower-case hex digits) + ".bin": only the names iblCacheEntryPath
+// gives, so that a user's own file in the folder (ibl-notes.bin) is never evicted.
+bool isEntryName(const std::string& name) {
+    const std::string prefix = "ibl-", suffix = ".bin";
+    if (name.size() != prefix.size() + 32 + suffix.size() || name.rfind(prefix, 0) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+        return false;
+    return std::all_of(name.begin() + static_cast<std::ptrdiff_t>(prefix.size()),
+                       name.end() - static_cast<std::ptrdiff_t>(suffix.size()),
+                       [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
+}
+
+// The temporary name storeIblCacheEntry writes through: "." + entry name + ".tmp-<pid>-<n>".
+bool isTempName(const std::string& name) {
+    return name.rfind(".ibl-", 0) == 0 && name.find(".tmp-") != std::string::npos;
+}
+
+// A store killed between its write and its rename leaves its temporary file behind; one older
+// than this is no live writer's (a store takes milliseconds), so eviction deletes it.
+constexpr auto kStaleTempAge = std::chrono::hours(1);
+
 // Oldest use first (a hit touches its entry), then deletes beyond the bounds.
 void evict(const IblCacheConfig& cache) {
     struct Entry {
@@ -106,11 +128,29 @@ void evict(const IblCacheConfig& cache) {
     };
     std::vector<Entry> entries;
     std::error_code ec;
+    const fs::file_time_type now = fs::file_time_type::clock::now();
     for (const fs::directory_entry& e : fs::directory_iterator(cache.dir, ec)) {
         const std::string name = e.path().filename().string();
-        if (name.rfind("ibl-", 0) != 0 || e.path().extension() != ".bin") continue;
-        std::error_code ignored;
-        entries.push_back({e.path(), e.last_write_time(ignored), e.file_size(ignored)});
+        std::error_code statError;
+        // Not followed: a link or a FIFO of that name is not ours to size or delete.
+        if (!fs::is_regular_file(e.symlink_status(statError)) || statError) continue;
+        const bool entry = isEntryName(name);
+        if (!entry && !isTempName(name)) continue;
+        // A failed lookup returns file_time_type::min() / uintmax_t(-1), which would sort the
+        // file first or wrap `kept`: such a file is skipped.
+        std::error_code timeError, sizeError;
+        const fs::file_time_type used = e.last_write_time(timeError);
+        if (timeError) continue;
+        if (!entry) {
+            if (now - used > kStaleTempAge) {
+                std::error_code ignored;
+                fs::remove(e.path(), ignored);
+            }
+            continue;
+        }
+        const std::uintmax_t bytes = e.file_size(sizeError);
+        if (sizeError) continue;
+        entries.push_back({e.path(), used, bytes});
     }
     std::sort(entries.begin(), entries.end(),
               [](const Entry& a, const Entry& b) { return a.used > b.used; });  // newest first
@@ -157,6 +197,10 @@ Hash128 iblCacheKey(const Image& equirect, const IblSettings& settings) {
                         settings.irradianceSize,  settings.irradianceSourceSize};
     hasher.add(ints, sizeof ints);
     const float floats[] = {settings.prefilterExactRoughness, settings.prefilterTailRoughness};
+    // A field added to IblSettings changes its size: it must be added to the key above too, or
+    // two different bakes would share an entry.
+    static_assert(sizeof(IblSettings) == sizeof ints + sizeof floats,
+                  "every IblSettings field must be hashed into the IBL cache key");
     hasher.add(floats, sizeof floats);
     const int size[] = {equirect.width, equirect.height};
     hasher.add(size, sizeof size);
@@ -169,50 +213,59 @@ fs::path iblCacheEntryPath(const IblCacheConfig& cache, const Hash128& key) {
 }
 
 std::optional<EnvironmentMaps> loadIblCacheEntry(const IblCacheConfig& cache, const Hash128& key,
-                                                 const Image& equirect, bool* rejected) {
+                                                 const Image& equirect, const IblSettings& settings,
+                                                 bool* rejected) {
     if (rejected) *rejected = false;
     if (!cache.enabled()) return std::nullopt;
     const fs::path file = iblCacheEntryPath(cache, key);
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return std::nullopt;  // a miss, not an error
     auto reject = [&](const std::string& why) -> std::optional<EnvironmentMaps> {
         warn(file, why);
         if (rejected) *rejected = true;
         return std::nullopt;
     };
+    std::error_code ec;
+    const fs::file_status status = fs::symlink_status(file, ec);
+    if (!fs::exists(status)) return std::nullopt;  // a miss, not an error
+    // Opening a FIFO for reading blocks until a writer comes (POSIX open()), and a device or a
+    // link may lead anywhere: only a plain file is read.
+    if (!fs::is_regular_file(status)) return reject("is not a regular file");
+    if (equirect.pixels.size() !=
+        static_cast<size_t>(equirect.width) * static_cast<size_t>(equirect.height))
+        return std::nullopt;  // bake() refuses such an image; nothing can be cached for it
+    // Everything the header may say follows from the caller's image and settings; the file must
+    // say exactly that, and be exactly that long, before a byte of its payload is allocated.
+    const EnvironmentMaps layout = bakeLayout(equirect.width, equirect.height, settings);
+    const size_t expected = payloadBytes(payloadLevels(layout));  // no textures: ids 0
+    const std::uintmax_t fileBytes = fs::file_size(file, ec);
+    if (ec) return reject("cannot be sized (" + ec.message() + ")");
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return reject("cannot be opened");
     Header header{};
     if (!in.read(reinterpret_cast<char*>(&header), sizeof header))
         return reject("is shorter than its header");
     if (std::memcmp(header.magic, kMagic, sizeof kMagic) != 0)
         return reject("is not a pbrview IBL cache file");
-    if (header.version != kFormatVersion || header.headerBytes != sizeof(Header))
+    if (header.version != kFormatVersion)
         return reject("has format version " + std::to_string(header.version) + ", not " +
                       std::to_string(kFormatVersion));
+    if (header.headerBytes != sizeof(Header))
+        return reject("declares a " + std::to_string(header.headerBytes) + "-byte header, not " +
+                      std::to_string(sizeof(Header)));
     if (header.keyHi != key.hi || header.keyLo != key.lo)
         return reject("holds another environment's key");
-    // Every size is checked against what the caller asked for before any is used.
-    const int limit = 1 << 14;
-    auto inRange = [limit](int v) { return v >= 1 && v <= limit; };
-    if (header.width != equirect.width || header.height != equirect.height ||
-        equirect.pixels.size() !=
-            static_cast<size_t>(equirect.width) * static_cast<size_t>(equirect.height) ||
-        !inRange(header.cubeSize) || !inRange(header.prefilterSize) ||
-        !inRange(header.irradianceSize) || header.prefilterLevels < 1 ||
-        header.prefilterLevels > mipCount(header.prefilterSize))
-        return reject("has sizes that do not match its environment");
-
-    EnvironmentMaps maps;
-    maps.width = header.width;
-    maps.height = header.height;
-    maps.cubeSize = header.cubeSize;
-    maps.prefilterSize = header.prefilterSize;
-    maps.prefilterLevels = header.prefilterLevels;
-    maps.irradianceSize = header.irradianceSize;
-    // The layout first with no textures (ids 0), to size the read.
-    const size_t expected = payloadBytes(payloadLevels(maps));
+    if (header.width != layout.width || header.height != layout.height ||
+        header.cubeSize != layout.cubeSize || header.prefilterSize != layout.prefilterSize ||
+        header.prefilterLevels != layout.prefilterLevels ||
+        header.irradianceSize != layout.irradianceSize)
+        return reject("has sizes that do not match its environment and settings");
     if (header.payloadBytes != expected)
         return reject("declares " + std::to_string(header.payloadBytes) + " payload bytes, not " +
                       std::to_string(expected));
+    if (fileBytes != sizeof(Header) + expected)
+        return reject(fileBytes < sizeof(Header) + expected ? "is truncated"
+                                                            : "has trailing bytes");
+
+    EnvironmentMaps maps = bakeLayout(equirect.width, equirect.height, settings);
     std::vector<char> payload(expected);
     if (!in.read(payload.data(), static_cast<std::streamsize>(expected)))
         return reject("is truncated");
@@ -323,7 +376,7 @@ EnvironmentMaps bakeThroughCache(const IblCacheConfig& cache,
         Hash128 key = iblCacheKey(equirect, settings);
         bool rejected = false;
         if (std::optional<EnvironmentMaps> hit =
-                loadIblCacheEntry(cache, key, equirect, &rejected)) {
+                loadIblCacheEntry(cache, key, equirect, settings, &rejected)) {
             if (outcome) *outcome = CacheOutcome::Hit;
             return std::move(*hit);
         }

@@ -26,7 +26,9 @@ namespace pbr::ibl {
 struct IblCacheConfig {
     std::filesystem::path dir;  // empty: caching is off
     int maxEntries = 8;
-    // A 512 x 256 map's entry is ~6.4 MB, a 1k x 512 one ~13 MB.
+    // With the default IblSettings a 512 x 256 map's entry is 1,759,776 bytes (~1.76 MB: its
+    // RGBA32F mips 1.. 0.70 MB, the 128^2..4^2 prefiltered chain 1.05 MB, the irradiance 12 KB),
+    // a 1k x 512 one 3,856,896 bytes (~3.86 MB, its mips 2.8 MB).
     std::uintmax_t maxBytes = std::uintmax_t{128} << 20;
     bool enabled() const { return !dir.empty(); }
 };
@@ -49,9 +51,12 @@ enum class CacheOutcome { Off, Hit, Miss, Rejected };  // Rejected: unreadable e
 std::filesystem::path iblCacheEntryPath(const IblCacheConfig& cache, const Hash128& key);
 
 // Loads the entry for `key` into new textures; nullopt when there is none or (after a warning
-// on stderr) when it cannot be used. Needs a current context.
+// on stderr) when it cannot be used: not a regular file, or a header other than what
+// bake(equirect, settings) would have written (sizes, key, length; checked before the payload is
+// allocated). Needs a current context.
 std::optional<EnvironmentMaps> loadIblCacheEntry(const IblCacheConfig& cache, const Hash128& key,
-                                                 const Image& equirect, bool* rejected = nullptr);
+                                                 const Image& equirect, const IblSettings& settings,
+                                                 bool* rejected = nullptr);
 
 // Writes `maps` as the entry for `key`, atomically, then evicts. A failure (read-only disk, no
 // space) is one warning: the cache never fails a render.

@@ -1,11 +1,19 @@
 // The on-disk IBL cache (src/ibl/ibl_cache.h): a hit is bit-identical to a fresh bake, a damaged
 // entry is refused and re-baked, another environment, settings or shader text misses, and the
 // folder stays bounded. Every test uses its own temporary folder as the cache, never ~/.cache.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <future>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -272,6 +280,152 @@ TEST_F(IblCache, StaysWithinItsEntryBound) {
     EXPECT_FALSE(fs::exists(files[3]));
     EXPECT_FALSE(fs::exists(ibl::iblCacheEntryPath(cache_, {7, 42})));
     EXPECT_TRUE(fs::exists(ibl::iblCacheEntryPath(cache_, {8, 42})));
+}
+
+// Header fields (ibl_cache.cpp's Header): magic[8], version, headerBytes, keyHi, keyLo, then six
+// int32 sizes from offset 32 and the uint64 payload size at 56.
+constexpr size_t kPrefilterSizeAt = 44, kPrefilterLevelsAt = 48, kIrradianceSizeAt = 52,
+                 kPayloadBytesAt = 56;
+template <typename T>
+void poke(std::vector<unsigned char>& bytes, size_t at, T value) {
+    std::memcpy(bytes.data() + at, &value, sizeof value);
+}
+template <typename T>
+T peek(const std::vector<unsigned char>& bytes, size_t at) {
+    T value{};
+    std::memcpy(&value, bytes.data() + at, sizeof value);
+    return value;
+}
+// RGBA16F bytes of a cube of face `size` with `levels` mips.
+uint64_t cubeBytes(int size, int levels) {
+    uint64_t total = 0;
+    for (int l = 0; l < levels; ++l) total += uint64_t(size >> l) * uint64_t(size >> l) * 6 * 8;
+    return total;
+}
+
+TEST_F(IblCache, HugeDeclaredSizesAreRefusedBeforeAnyAllocation) {
+    const ibl::IblSettings settings = smallSettings();
+    ibl::CacheOutcome outcome{};
+    through(env_, settings, outcome);
+    const fs::path file = entry(env_, settings);
+    const std::vector<unsigned char> good = readBytes(file);
+    ASSERT_GT(good.size(), 80u);
+    ASSERT_EQ(peek<int32_t>(good, kPrefilterSizeAt), settings.prefilterSize);
+    ASSERT_EQ(peek<int32_t>(good, kIrradianceSizeAt), settings.irradianceSize);
+
+    // A self-consistent header under the right key that claims 16384^2 cubes: its payload size
+    // agrees with its sizes (~30 GB), so only the comparison with what bake() would write, or the
+    // file's real length, stops the read from allocating it.
+    std::vector<unsigned char> huge = good;
+    const uint64_t payload = peek<uint64_t>(good, kPayloadBytesAt) -
+                             cubeBytes(settings.prefilterSize, settings.prefilterLevels) -
+                             cubeBytes(settings.irradianceSize, 1) + cubeBytes(16384, 15) +
+                             cubeBytes(16384, 1);
+    ASSERT_GT(payload, uint64_t{28} << 30);  // 30,065,470,112 bytes with smallSettings()
+    poke<int32_t>(huge, kPrefilterSizeAt, 16384);
+    poke<int32_t>(huge, kPrefilterLevelsAt, 15);
+    poke<int32_t>(huge, kIrradianceSizeAt, 16384);
+    poke<uint64_t>(huge, kPayloadBytesAt, payload);
+    // And one that keeps the right sizes but declares a huge payload.
+    std::vector<unsigned char> declared = good;
+    poke<uint64_t>(declared, kPayloadBytesAt, payload);
+
+    for (const auto& [what, bytes, message] : {std::tuple{"huge sizes", huge, "sizes"},
+                                               std::tuple{"huge payload", declared, "declares"}}) {
+        writeBytes(file, bytes);
+        ::testing::internal::CaptureStderr();
+        ibl::EnvironmentMaps maps = through(env_, settings, outcome);
+        std::string err = ::testing::internal::GetCapturedStderr();
+        EXPECT_EQ(outcome, ibl::CacheOutcome::Rejected) << what;
+        EXPECT_NE(err.find(message), std::string::npos) << what << ": " << err;
+        EXPECT_EQ(maps.prefilterSize, settings.prefilterSize) << what;
+        EXPECT_EQ(readBytes(file), good) << what << ": the re-bake replaces the entry";
+    }
+}
+
+TEST_F(IblCache, HeaderSizeMismatchHasItsOwnMessage) {
+    const ibl::IblSettings settings = smallSettings();
+    ibl::CacheOutcome outcome{};
+    through(env_, settings, outcome);
+    const fs::path file = entry(env_, settings);
+    std::vector<unsigned char> bytes = readBytes(file);
+    poke<uint32_t>(bytes, 12, 96);  // Header::headerBytes
+    writeBytes(file, bytes);
+    ::testing::internal::CaptureStderr();
+    through(env_, settings, outcome);
+    std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(outcome, ibl::CacheOutcome::Rejected);
+    EXPECT_NE(err.find("96-byte header"), std::string::npos) << err;
+    EXPECT_EQ(err.find("format version"), std::string::npos) << err;
+}
+
+TEST_F(IblCache, AFifoAtTheEntryPathIsRefusedWithoutBlocking) {
+    const ibl::IblSettings settings = smallSettings();
+    const fs::path file = entry(env_, settings);
+    fs::create_directories(cache_.dir);
+    ASSERT_EQ(::mkfifo(file.c_str(), 0600), 0);
+    const ibl::Hash128 key = ibl::iblCacheKey(env_, settings);
+    bool rejected = false;
+    ::testing::internal::CaptureStderr();
+    // On another thread, so that a blocking open fails the test instead of hanging it; a refusal
+    // returns before any GL call, so no context is needed there.
+    std::future<bool> loaded = std::async(std::launch::async, [&] {
+        return ibl::loadIblCacheEntry(cache_, key, env_, settings, &rejected).has_value();
+    });
+    const bool finished = loaded.wait_for(std::chrono::seconds(10)) == std::future_status::ready;
+    if (!finished) {
+        // Releases the blocked open (a writer arrives and leaves), then fails.
+        int fd = ::open(file.c_str(), O_WRONLY | O_NONBLOCK);
+        if (fd >= 0) ::close(fd);
+    }
+    const bool hit = loaded.get();
+    std::string err = ::testing::internal::GetCapturedStderr();
+    ASSERT_TRUE(finished) << "opening the FIFO blocked";
+    EXPECT_FALSE(hit);
+    EXPECT_TRUE(rejected);
+    EXPECT_NE(err.find("not a regular file"), std::string::npos) << err;
+    // The re-bake's store replaces the FIFO by a real entry.
+    ibl::CacheOutcome outcome{};
+    ::testing::internal::CaptureStderr();
+    through(env_, settings, outcome);
+    ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(outcome, ibl::CacheOutcome::Rejected);
+    EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(file)));
+}
+
+TEST_F(IblCache, EvictionSparesOtherFilesAndDeletesStaleTemporaries) {
+    const ibl::IblSettings settings = smallSettings();
+    ibl::EnvironmentMaps maps = baker_->bake(env_, settings);
+    cache_.maxEntries = 1;
+    fs::create_directories(cache_.dir);
+    const auto now = fs::file_time_type::clock::now();
+    auto make = [&](const std::string& name, std::chrono::hours age) {
+        const fs::path path = cache_.dir / name;
+        writeBytes(path, std::vector<unsigned char>(100, 7));
+        fs::last_write_time(path, now - age);
+        return path;
+    };
+    const std::string hex(32, 'a');
+    const fs::path notes = make("ibl-notes.bin", std::chrono::hours(100));
+    const fs::path upper = make("ibl-" + std::string(32, 'A') + ".bin", std::chrono::hours(100));
+    const fs::path stale = make(".ibl-" + hex + ".bin.tmp-1-0", std::chrono::hours(2));
+    const fs::path fresh = make(".ibl-" + hex + ".bin.tmp-2-0", std::chrono::hours(0));
+    // A FIFO with an entry's name: not a regular file, so neither sized nor deleted.
+    const fs::path fifo = cache_.dir / ("ibl-" + std::string(32, 'b') + ".bin");
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    fs::last_write_time(fifo, now - std::chrono::hours(100));
+    const fs::path old = ibl::iblCacheEntryPath(cache_, {1, 42});
+    ibl::storeIblCacheEntry(cache_, {1, 42}, maps);
+    fs::last_write_time(old, now - std::chrono::hours(50));
+    ibl::storeIblCacheEntry(cache_, {2, 42}, maps);
+
+    EXPECT_FALSE(fs::exists(old)) << "the older of two real entries goes (maxEntries 1)";
+    EXPECT_TRUE(fs::exists(ibl::iblCacheEntryPath(cache_, {2, 42})));
+    EXPECT_TRUE(fs::exists(notes)) << "not an entry's name";
+    EXPECT_TRUE(fs::exists(upper)) << "not an entry's name (hex() is lower case)";
+    EXPECT_TRUE(fs::exists(fs::symlink_status(fifo))) << "not a regular file";
+    EXPECT_FALSE(fs::exists(stale)) << "a temporary file over an hour old is a dead writer's";
+    EXPECT_TRUE(fs::exists(fresh)) << "a fresh temporary file may be a live writer's";
 }
 
 // iblCacheFromEnvironment: the switch and the folder.
