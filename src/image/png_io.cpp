@@ -1,7 +1,9 @@
 // png_io.cpp — 8/16-bit PNG through stb_image / stb_image_write. Colour goes through the shared
 // transfer functions (shaders/shared/color.glsl, tonemap.glsl): no second copy of them here.
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <thread>
 
@@ -78,7 +80,30 @@ Image decodePng(const fs::path& path, const std::vector<unsigned char>& bytes) {
     return image;
 }
 
+namespace {
+
+// stb_image_write sizes its buffers in int (stbiw__write_png_to_mem: (w * 4 + 1) * h for the
+// filtered rows, then the deflate output and the chunks on top): past INT_MAX / 2 bytes of RGBA
+// that arithmetic can overflow, so such an image is refused before stb sees it.
+void checkPngEncodable(const Image& image, const fs::path& path) {
+    const int64_t bytes = int64_t{image.width} * int64_t{image.height} * 4;
+    if (bytes > INT_MAX / 2)
+        throw Error("cannot write " + quoted(path) + ": a " + std::to_string(image.width) + "x" +
+                    std::to_string(image.height) + " image is too large for the PNG encoder (" +
+                    std::to_string(bytes) + " bytes of RGBA, at most " +
+                    std::to_string(INT_MAX / 2) + ")");
+}
+
+void appendBytes(void* context, void* data, int size) {
+    auto* out = static_cast<std::vector<unsigned char>*>(context);
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    out->insert(out->end(), bytes, bytes + size);
+}
+
+}  // namespace
+
 void writePngFile(const Image& image, const fs::path& path, float exposureEv, int tonemap) {
+    checkPngEncodable(image, path);
     std::vector<unsigned char> rgba(image.pixels.size() * 4);
     auto quantize = [](float v) {
         // Round to nearest 8-bit code; NaN maps to 0 (std::clamp would pass it through).
@@ -107,9 +132,18 @@ void writePngFile(const Image& image, const fs::path& path, float exposureEv, in
     } else {
         encode(0, count);
     }
-    if (!stbi_write_png(path.c_str(), image.width, image.height, 4, rgba.data(), image.width * 4)) {
-        throw Error("stb_image_write could not write the PNG data");
-    }
+    // Encoded in memory and written here: stbi_write_png ignores fwrite's and fclose's errors,
+    // so a full disk gave a truncated file that atomicWrite then renamed over a good one.
+    std::vector<unsigned char> png;
+    if (!stbi_write_png_to_func(appendBytes, &png, image.width, image.height, 4, rgba.data(),
+                                image.width * 4))
+        throw Error("cannot write " + quoted(path) + ": stb_image_write could not encode it");
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+    out.close();  // the last buffered bytes reach the disk (or fail) here
+    if (!out)
+        throw Error("cannot write " + quoted(path) + ": writing " + std::to_string(png.size()) +
+                    " bytes failed (disk full or not writable?)");
 }
 
 }  // namespace pbr::detail

@@ -10,6 +10,7 @@
 
 #include "core/shading.h"
 #include "image/image_io.h"
+#include "image/io_detail.h"
 #include "temp_dir.h"
 
 namespace pbr {
@@ -182,6 +183,37 @@ TEST(Png, AbsurdHeaderSizeIsRefusedBeforeDecoding) {
     EXPECT_TRUE(message.find("absurd") != std::string::npos ||
                 message.find("large") != std::string::npos)
         << message;
+}
+
+// A full disk: stbi_write_png never checked fwrite/fclose, so the writer returned success on a
+// truncated file and atomicWrite renamed it over the old one. /dev/full fails every write with
+// ENOSPC (Linux null(4)), which the writer must report.
+TEST(Png, WriteErrorsThrowNamingTheFile) {
+    if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+    Image image(64, 64, glm::vec4(0.5f, 0.25f, 0.125f, 1.0f));
+    try {
+        detail::writePngFile(image, "/dev/full", 0.0f, 0);
+        FAIL() << "a write to /dev/full must throw";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("/dev/full"), std::string::npos) << e.what();
+    }
+}
+
+// stb_image_write's int arithmetic: an image over INT_MAX / 2 bytes of RGBA is refused with a
+// message before any pixel is read (the image below has no pixels, so a read would crash).
+TEST(Png, ImagesTooLargeForTheEncoderAreRefused) {
+    Image image;
+    image.width = 20000;
+    image.height = 20000;  // 1.6e9 bytes of RGBA > 1073741823
+    try {
+        detail::writePngFile(image, "too-large.png", 0.0f, 0);
+        FAIL() << "must throw";
+    } catch (const Error& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("too-large.png"), std::string::npos) << message;
+        EXPECT_NE(message.find("too large"), std::string::npos) << message;
+    }
+    EXPECT_FALSE(std::filesystem::exists("too-large.png"));
 }
 
 }  // namespace
