@@ -20,6 +20,7 @@
 // (rotateY of shared equirect.glsl).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -93,14 +94,19 @@ inline glm::vec3 EnvironmentMap::lookupUv(glm::vec2 uv) const {
     float fy = uv.y * float(height_) - 0.5f;
     // floor(fx) by truncation and one correction where |fx| < 2^23 (every fx a direction gives:
     // u in [0, 1]), exact there and a third of the instructions of SSE2's inline std::floor.
-    float x0f;
+    float x0f, tx;
     if (std::abs(fx) < 8388608.0f) {
         x0f = float(int(fx));
         if (x0f > fx) x0f -= 1.0f;
+        tx = fx - x0f;
     } else {
-        x0f = std::floor(fx);
+        // NaN (a NaN uv) or |fx| >= 2^23: int(fx) would be undefined from 2^31 on (C++
+        // [conv.fpint]) and read out of bounds for NaN. A float of magnitude >= 2^23 is an integer,
+        // so floor(fmod(fx, W)) is the exact wrapped texel (the remainder int(fx) % W gave) and tx
+        // is 0, as fx - floor(fx) was; a NaN or an infinity takes texel 0.
+        x0f = std::isfinite(fx) ? std::floor(std::fmod(fx, float(width_))) : 0.0f;
+        tx = 0.0f;
     }
-    float tx = fx - x0f;
     // Wrap in u (any number of periods), clamp in v. Directions give u in [0, 1], so x0 is in
     // [-1, W - 1] and one compare does; the integer division only serves other uv.
     int x0 = int(x0f);
@@ -109,7 +115,9 @@ inline glm::vec3 EnvironmentMap::lookupUv(glm::vec2 uv) const {
         x0 = int(x0f) % width_;
         if (x0 < 0) x0 += width_;
     }
-    fy = glm::clamp(fy, 0.0f, float(height_ - 1));
+    // glm::clamp passes a NaN through (its min/max compare false) and int(NaN) is undefined: the
+    // compare below sends NaN to row 0, and equals the clamp on every other value.
+    fy = fy > 0.0f ? std::min(fy, float(height_ - 1)) : 0.0f;
     int y0 = int(fy);
     float ty = fy - float(y0);
     // The padding (constructor) holds texel x0 + 1 = W as column 0 and row y0 + 1 = H as row

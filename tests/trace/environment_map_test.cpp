@@ -1,6 +1,7 @@
 // The environment sampler: its density integrates to 1, matches what sample() reports, and
 // light-sampled estimates of the map's integral agree with uniform sphere sampling.
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -74,6 +75,37 @@ TEST(EnvironmentMap, BilinearLookupWrapsInUAndClampsInV) {
     glm::vec3 centre = map.lookupUv(glm::vec2(2.5f / 8.0f, 1.5f / 4.0f));
     EXPECT_NEAR(centre.x, 2.0f, 1e-5f);
     EXPECT_NEAR(centre.y, 1.0f, 1e-5f);
+}
+
+TEST(EnvironmentMap, NanAndHugeUvGiveFiniteTexels) {
+    // int(NaN) and int(2^40) are undefined behaviour (C++ [conv.fpint]); before the guard a NaN
+    // uv read far outside the texels. Texel values = column + 10 row, so the expected texel is
+    // readable from the value.
+    Image img(8, 4);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 8; ++x) img.at(x, y) = glm::vec4(float(x + 10 * y), 0.0f, 0.0f, 1.0f);
+    trace::EnvironmentMap map(img);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float inf = std::numeric_limits<float>::infinity();
+    auto finite = [](glm::vec3 v) {
+        return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    };
+    // NaN or infinite u takes column 0; NaN v takes row 0, +inf v the last row.
+    EXPECT_EQ(map.lookupUv(glm::vec2(nan, nan)).x, 0.0f);
+    EXPECT_EQ(map.lookupUv(glm::vec2(inf, 0.5f / 4.0f)).x, 0.0f);
+    EXPECT_EQ(map.lookupUv(glm::vec2(-inf, nan)).x, 0.0f);
+    EXPECT_EQ(map.lookupUv(glm::vec2(nan, inf)).x, 30.0f);
+    // |fx| >= 2^31 (was int overflow): u = +-2^37 gives fx = +-2^40 (the -0.5 rounds away), a
+    // multiple of 8: column 0. 2^23 <= fx < 2^31 (the old integer path, unchanged): u = 2^21
+    // gives fx = 2^24, column 0; u = (2^24 + 4) / 8 gives fx = 2^24 + 4 (the -0.5 rounds away),
+    // column 4.
+    EXPECT_EQ(map.lookupUv(glm::vec2(137438953472.0f, 0.0f)).x, 0.0f);
+    EXPECT_EQ(map.lookupUv(glm::vec2(-137438953472.0f, 0.0f)).x, 0.0f);
+    EXPECT_EQ(map.lookupUv(glm::vec2(2097152.0f, 0.0f)).x, 0.0f);
+    EXPECT_EQ(map.lookupUv(glm::vec2(2097152.5f, 0.0f)).x, 4.0f);
+    for (float u : {nan, inf, -inf, 1e30f, -1e30f, 3e9f, -3e9f})
+        for (float v : {nan, inf, -inf, 0.5f, 1e30f, -1e30f})
+            EXPECT_TRUE(finite(map.lookupUv(glm::vec2(u, v)))) << u << " " << v;
 }
 
 }  // namespace
