@@ -13,6 +13,7 @@
 #pragma once
 
 #include <array>
+#include <cassert>
 #include <cstdint>
 #include <optional>
 
@@ -123,6 +124,9 @@ class PixelSeeds {
     // Request i's seeds (i < kQmcRequests, counted from 0): the shuffle's, then the x and y
     // scrambles'.
     glm::uvec3 request(uint32_t i) {
+        // Past the table the caller must draw from the RNG instead (a read here would be out of
+        // the std::array's bounds).
+        assert(i < kQmcRequests);
         if (i >= filled_) fill(i);
         return request_[i];
     }
@@ -131,6 +135,7 @@ class PixelSeeds {
   private:
     // Out of line: after a pixel's first sample the table holds what the next ones ask for.
     [[gnu::noinline]] void fill(uint32_t i) {
+        assert(i < kQmcRequests);
         for (; filled_ <= i; ++filled_) {
             uint32_t seed = sobol::hash32(folded_ + 0x9e3779b9u * (filled_ + 1u));
             request_[filled_] =
