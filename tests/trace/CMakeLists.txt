@@ -8,6 +8,7 @@ add_executable(trace_tests
     determinism_test.cpp
     environment_map_test.cpp
     path_sampler_test.cpp
+    packet_test.cpp
     equirect_mapping_test.cpp)
 target_link_libraries(trace_tests PRIVATE pbr_trace GTest::gtest GTest::gtest_main)
 gtest_discover_tests(trace_tests DISCOVERY_TIMEOUT 60)
