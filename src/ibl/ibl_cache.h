@@ -26,7 +26,7 @@ namespace pbr::ibl {
 struct IblCacheConfig {
     std::filesystem::path dir;  // empty: caching is off
     int maxEntries = 8;
-    // With the default IblSettings a 512 x 256 map's entry is 1,759,776 bytes (~1.76 MB: its
+    // With the default IblSettings a 512 x 256 map's entry is 1,759,744 bytes (~1.76 MB: its
     // RGBA32F mips 1.. 0.70 MB, the 128^2..4^2 prefiltered chain 1.05 MB, the irradiance 12 KB),
     // a 1k x 512 one 3,856,896 bytes (~3.86 MB, its mips 2.8 MB).
     std::uintmax_t maxBytes = std::uintmax_t{128} << 20;
