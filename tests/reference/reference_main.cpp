@@ -202,6 +202,12 @@ int rings(const Args& a) {
     settings.supersample = 4;  // as measureTable
     Image raster = renderer.render(scene, settings);
     Image reference = loadImage(referencePath(a.refs, a.names[0], a.names[1]));
+    // The loop indexes both images by the reference's size.
+    if (raster.width != reference.width || raster.height != reference.height)
+        throw Error("rings: the raster image is " + std::to_string(raster.width) + "x" +
+                    std::to_string(raster.height) + " but the reference " +
+                    referencePath(a.refs, a.names[0], a.names[1]).string() + " is " +
+                    std::to_string(reference.width) + "x" + std::to_string(reference.height));
     constexpr int kRings = 10;  // ring k: NoV in [k / 10, (k + 1) / 10); the edge pixels first
     double absDiff[kRings + 1] = {}, sumRaster[kRings + 1] = {}, sumRef[kRings + 1] = {};
     int count[kRings + 1] = {};
