@@ -35,6 +35,11 @@ const char* const kHelp =
     "               albedo, B = sheen albedo per unit sheen colour, A = 1.\n"
     "  clearcoat.exr  x = NoV as above, y = clearcoatGloss j / (N - 1) top to bottom;\n"
     "               R = clearcoat albedo (F0 0.04 included), G = B = 0, A = 1.\n"
+    "  coat_attenuation.exr  dfg.exr's axes: what a clearcoat takes from the base, as\n"
+    "               albedos weighted by Schlick's Fw(LoH): R = x = int Fw(VoH)^2 f_GGX cos\n"
+    "               with F = Fw (the GGX lobe's Fw-weighted albedo is F0 (bias - x) + x,\n"
+    "               bias = dfg.exr's G),\n"
+    "               G = int Fw(LoH) Fd_Burley cos per unit albedo; B = 0, A = 1.\n"
     "  energy.exr   32 x 32 Kulla-Conty table of the multiple-scattering term: x = NoV =\n"
     "               (i + 0.5) / 32, y = roughness j / 31 top to bottom; R = E_ss(NoV), G = E_avg.\n"
     "  specular_m<L>_<F>.exr  the GGX-prefiltered radiance cube, mip L (perceptual roughness\n"
@@ -88,6 +93,7 @@ void run(const std::string& envName, const std::string& outDir, const std::strin
     for (size_t k = 0; k < diffuse.pixels.size(); ++k) diffuse.pixels[k].z = coat.pixels[k].x;
     saveExr(diffuse, dir / "diffuse.exr");
     saveExr(channels(coat, {true, false, false}, {1, 0, 0}), dir / "clearcoat.exr");
+    saveExr(channels(coat, {true, true, false}, {2, 3, 0}), dir / "coat_attenuation.exr");
 
     const MsTable& table = msTable();
     Image energy(shading::MS_TABLE_SIZE, shading::MS_TABLE_SIZE, glm::vec4(0, 0, 0, 1));
@@ -125,7 +131,8 @@ void run(const std::string& envName, const std::string& outDir, const std::strin
         if (!out) throw Error(tmp.string() + ": write failed");
     });
     std::printf(
-        "pbrview ibl: %s (%dx%d) -> %s: dfg.exr diffuse.exr clearcoat.exr energy.exr, "
+        "pbrview ibl: %s (%dx%d) -> %s: dfg.exr diffuse.exr clearcoat.exr coat_attenuation.exr "
+        "energy.exr, "
         "%d x 6 specular faces, 6 irradiance faces, sh.json\n",
         envName.c_str(), equirect.width, equirect.height, outDir.c_str(), maps.prefilterLevels);
 }

@@ -127,8 +127,8 @@ TEST_F(RenderCli, BadInputExitsTwoWithoutOutput) {
 TEST_F(RenderCli, IblExportsTheDocumentedFiles) {
     ASSERT_EQ(0, run("ibl --env furnace --out " + path("ibl"))) << lastError_;
     for (const char* name :
-         {"dfg.exr", "diffuse.exr", "clearcoat.exr", "energy.exr", "specular_m0_px.exr",
-          "specular_m5_nz.exr", "irradiance_py.exr", "sh.json"})
+         {"dfg.exr", "diffuse.exr", "clearcoat.exr", "coat_attenuation.exr", "energy.exr",
+          "specular_m0_px.exr", "specular_m5_nz.exr", "irradiance_py.exr", "sh.json"})
         EXPECT_TRUE(fs::exists(dir_ / "ibl" / name)) << name;
     // Orientation: x = NoV, y = roughness from the top. At roughness ~0 (top row) and NoV ~1
     // (right) a mirror reflects F0: scale ~1, bias ~0; at the top-left grazing corner the bias
@@ -140,6 +140,18 @@ TEST_F(RenderCli, IblExportsTheDocumentedFiles) {
     EXPECT_LT(topRight.g, 0.01f);
     EXPECT_GT(topLeft.g, topRight.g);
     EXPECT_LT(bottomRight.r + bottomRight.g, topRight.r + topRight.g);  // rough GGX loses energy
+    // The coat's Fw-weighted albedos: Fw(LoH) <= 1, so the Burley part (G) is at most the
+    // Burley albedo (diffuse.exr R); Fw vanishes for a sharp lobe seen head-on (top right) and
+    // grows toward grazing (top left).
+    Image attenuation = loadImage(dir_ / "ibl" / "coat_attenuation.exr");
+    Image diffuse = loadImage(dir_ / "ibl" / "diffuse.exr");
+    ASSERT_EQ(attenuation.width, 32);
+    for (size_t k = 0; k < attenuation.pixels.size(); ++k) {
+        EXPECT_GE(attenuation.pixels[k].g, 0.0f) << k;
+        EXPECT_LE(attenuation.pixels[k].g, diffuse.pixels[k].r + 1e-6f) << k;
+    }
+    EXPECT_LT(attenuation.at(31, 0).r, 0.01f);
+    EXPECT_GT(attenuation.at(0, 0).r, attenuation.at(31, 0).r);
     EXPECT_EQ(2, run("ibl --env " + path("missing.hdr") + " --out " + path("ibl2")));
 }
 
