@@ -1,9 +1,6 @@
 // `pbrview render`: one headless rasterizer frame (split-sum IBL) to PNG or EXR, through OSMesa
 // or EGL. The scene comes from the defaults (sphere, red_plastic, studio), then --scene FILE.json,
 // then the individual flags, so a flag always wins over the file.
-#include <sys/resource.h>
-
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -11,6 +8,7 @@
 #include "cli/command.h"
 #include "cli/scene_options.h"
 #include "core/error.h"
+#include "core/lap_clock.h"
 #include "core/scene.h"
 #include "image/image_io.h"
 #include "raster/renderer.h"
@@ -27,37 +25,20 @@ struct RenderOptions {
     bool noCache = false;
 };
 
-// Wall and CPU milliseconds of the steps of one render, printed by --stage-times as
-// "name=wall/cpu" (bench raster reads them to break its cold-start figure down). CPU time is the
-// whole process's (llvmpipe's threads included): on a shared machine it moves far less than the
-// wall time does.
+// Wall and process CPU milliseconds (core/lap_clock.h) of the steps of one render, printed by
+// --stage-times as "name=wall/cpu" (bench raster reads them to break its cold-start figure down).
 class StageTimes {
   public:
     void lap(const char* name) {
-        Clock::time_point now = Clock::now();
-        double cpu = cpuMs();
+        LapTime time = clock_.lap();
         char entry[80];
-        std::snprintf(entry, sizeof entry, " %s=%.1f/%.1f", name,
-                      std::chrono::duration<double, std::milli>(now - last_).count(),
-                      cpu - lastCpu_);
+        std::snprintf(entry, sizeof entry, " %s=%.1f/%.1f", name, time.wallMs, time.cpuMs);
         text_ += entry;
-        last_ = now;
-        lastCpu_ = cpu;
     }
     const std::string& text() const { return text_; }
 
   private:
-    using Clock = std::chrono::steady_clock;
-    static double cpuMs() {
-        rusage usage{};
-        getrusage(RUSAGE_SELF, &usage);
-        auto ms = [](timeval t) {
-            return 1e3 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_usec);
-        };
-        return ms(usage.ru_utime) + ms(usage.ru_stime);
-    }
-    Clock::time_point last_ = Clock::now();
-    double lastCpu_ = cpuMs();
+    LapClock clock_;
     std::string text_;
 };
 

@@ -1,9 +1,6 @@
 #include "ibl/environment_maps.h"
 
-#include <sys/resource.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <string>
@@ -13,13 +10,13 @@
 
 namespace pbr::ibl {
 
-namespace {
-
 int mipCount(int size) {
     int levels = 1;
     while ((size >>= 1) > 0) ++levels;
     return levels;
 }
+
+namespace {
 
 gl::Texture cubeTexture(int size, int levels) {
     gl::Texture texture = gl::createTexture(GL_TEXTURE_CUBE_MAP);
@@ -187,35 +184,19 @@ int mipOfSize(int cubeSize, int size) {
     return level;
 }
 
-// Ends a pass for BakeTimings: waits for the GPU and returns the milliseconds since `start`.
+// Ends a pass for BakeTimings: waits for the GPU and returns the time since the previous pass.
 class PassClock {
   public:
     explicit PassClock(bool enabled) : enabled_(enabled) { lap(); }
     StageTime lap() {
         if (!enabled_) return {};
         glFinish();
-        Clock::time_point now = Clock::now();
-        double cpu = cpuMs();
-        StageTime time{std::chrono::duration<double, std::milli>(now - start_).count(),
-                       cpu - startCpu_};
-        start_ = now;
-        startCpu_ = cpu;
-        return time;
+        return clock_.lap();
     }
 
   private:
-    using Clock = std::chrono::steady_clock;
-    static double cpuMs() {
-        rusage usage{};
-        getrusage(RUSAGE_SELF, &usage);
-        auto ms = [](timeval t) {
-            return 1e3 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_usec);
-        };
-        return ms(usage.ru_utime) + ms(usage.ru_stime);
-    }
     bool enabled_;
-    Clock::time_point start_ = Clock::now();
-    double startCpu_ = 0.0;
+    LapClock clock_;
 };
 
 }  // namespace

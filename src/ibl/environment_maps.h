@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/lap_clock.h"
 #include "gl/gl_objects.h"
 #include "gl/program.h"
 #include "image/image.h"
@@ -61,6 +62,9 @@ struct EnvironmentMaps {
 // entry's header (ibl_cache.cpp) demands exactly what a bake would have written.
 EnvironmentMaps bakeLayout(int width, int height, const IblSettings& settings);
 
+// Levels of a full mip chain whose largest side is `size` (1 for size 1).
+int mipCount(int size);
+
 // Creates the equirect, prefiltered and irradiance textures of `maps` (storage and sampling
 // parameters) for the sizes it holds: what bake() fills, and what the IBL cache (ibl_cache.h)
 // uploads a stored bake into, so that a cached environment samples exactly as a baked one.
@@ -69,9 +73,7 @@ void allocateEnvironmentTextures(EnvironmentMaps& maps);
 // The time of each pass of one bake, each ended by glFinish (only when asked for: the finishes
 // keep llvmpipe from overlapping passes). `pbrview bench raster` prints them. CPU time is the
 // process's (llvmpipe's threads included), the figure that other processes disturb least.
-struct StageTime {
-    double wallMs = 0.0, cpuMs = 0.0;
-};
+using StageTime = LapTime;
 struct BakeTimings {
     StageTime upload;                  // equirect upload and its mips
     StageTime cube;                    // equirect -> cube and its mips
