@@ -45,5 +45,5 @@ add_library(pbr_ibl STATIC
     "${PBR_LUT_DATA}")
 target_include_directories(pbr_ibl PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_include_directories(pbr_ibl PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
-target_link_libraries(pbr_ibl PUBLIC pbr_gl pbr_core)
+target_link_libraries(pbr_ibl PUBLIC pbr_gl pbr_image pbr_core)
 target_compile_options(pbr_ibl PRIVATE ${PBR_SHARED_WARNINGS})

@@ -1,9 +1,6 @@
 #include "ibl/ibl_cache.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -14,7 +11,9 @@
 #include <vector>
 
 #include "bake_sources_hash.h"
+#include "core/error.h"
 #include "gl/shader_source.h"
+#include "image/atomic_write.h"
 
 namespace pbr::ibl {
 
@@ -40,12 +39,6 @@ struct Header {
     uint64_t payloadBytes;
     uint64_t payloadHashHi, payloadHashLo;
 };
-
-int mipCount(int size) {
-    int levels = 1;
-    while ((size >>= 1) > 0) ++levels;
-    return levels;
-}
 
 // One level of one texture in the payload.
 struct Level {
@@ -110,7 +103,8 @@ bool isEntryName(const std::string& name) {
                        [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
 }
 
-// The temporary name storeIblCacheEntry writes through: "." + entry name + ".tmp-<pid>-<n>".
+// The temporary name storeIblCacheEntry writes through (image/atomic_write.h): "." + entry name
+// + ".tmp-<pid>-<n>".
 bool isTempName(const std::string& name) {
     return name.rfind(".ibl-", 0) == 0 && name.find(".tmp-") != std::string::npos;
 }
@@ -234,8 +228,8 @@ std::optional<EnvironmentMaps> loadIblCacheEntry(const IblCacheConfig& cache, co
         return std::nullopt;  // bake() refuses such an image; nothing can be cached for it
     // Everything the header may say follows from the caller's image and settings; the file must
     // say exactly that, and be exactly that long, before a byte of its payload is allocated.
-    const EnvironmentMaps layout = bakeLayout(equirect.width, equirect.height, settings);
-    const size_t expected = payloadBytes(payloadLevels(layout));  // no textures: ids 0
+    EnvironmentMaps maps = bakeLayout(equirect.width, equirect.height, settings);
+    const size_t expected = payloadBytes(payloadLevels(maps));  // no textures yet: ids 0
     const std::uintmax_t fileBytes = fs::file_size(file, ec);
     if (ec) return reject("cannot be sized (" + ec.message() + ")");
     std::ifstream in(file, std::ios::binary);
@@ -253,10 +247,10 @@ std::optional<EnvironmentMaps> loadIblCacheEntry(const IblCacheConfig& cache, co
                       std::to_string(sizeof(Header)));
     if (header.keyHi != key.hi || header.keyLo != key.lo)
         return reject("holds another environment's key");
-    if (header.width != layout.width || header.height != layout.height ||
-        header.cubeSize != layout.cubeSize || header.prefilterSize != layout.prefilterSize ||
-        header.prefilterLevels != layout.prefilterLevels ||
-        header.irradianceSize != layout.irradianceSize)
+    if (header.width != maps.width || header.height != maps.height ||
+        header.cubeSize != maps.cubeSize || header.prefilterSize != maps.prefilterSize ||
+        header.prefilterLevels != maps.prefilterLevels ||
+        header.irradianceSize != maps.irradianceSize)
         return reject("has sizes that do not match its environment and settings");
     if (header.payloadBytes != expected)
         return reject("declares " + std::to_string(header.payloadBytes) + " payload bytes, not " +
@@ -265,7 +259,6 @@ std::optional<EnvironmentMaps> loadIblCacheEntry(const IblCacheConfig& cache, co
         return reject(fileBytes < sizeof(Header) + expected ? "is truncated"
                                                             : "has trailing bytes");
 
-    EnvironmentMaps maps = bakeLayout(equirect.width, equirect.height, settings);
     std::vector<char> payload(expected);
     if (!in.read(payload.data(), static_cast<std::streamsize>(expected)))
         return reject("is truncated");
@@ -333,34 +326,18 @@ void storeIblCacheEntry(const IblCacheConfig& cache, const Hash128& key,
 
     std::error_code ec;
     fs::create_directories(cache.dir, ec);
-    // Unique per process and call, so that two processes storing the same key never share it;
-    // the rename is atomic, so a reader sees the old entry, the new one or none.
-    static std::atomic<unsigned> counter{0};
-    std::string tempName(1, '.');
-    tempName.append(file.filename().string())
-        .append(".tmp-")
-        .append(std::to_string(::getpid()))
-        .append("-")
-        .append(std::to_string(counter++));
-    const fs::path temp = cache.dir / tempName;
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        out.write(reinterpret_cast<const char*>(&header), sizeof header);
-        out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
-        out.close();
-        if (!out) {
-            fs::remove(temp, ec);
-            std::fprintf(stderr, "pbrview: warning: cannot write the IBL cache entry '%s'\n",
-                         file.c_str());
-            return;
-        }
-    }
-    fs::rename(temp, file, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(temp, ignored);
-        std::fprintf(stderr, "pbrview: warning: cannot store the IBL cache entry '%s': %s\n",
-                     file.c_str(), ec.message().c_str());
+    // Through a temporary sibling and a rename: a reader sees the old entry, the new one or
+    // none, and two processes storing the same key never share a file.
+    try {
+        detail::atomicWrite(file, [&](const fs::path& temp) {
+            std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+            out.write(reinterpret_cast<const char*>(&header), sizeof header);
+            out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+            out.close();
+            if (!out) throw Error("the write failed (disk full or not writable?)");
+        });
+    } catch (const Error& e) {
+        std::fprintf(stderr, "pbrview: warning: IBL cache entry not stored: %s\n", e.what());
         return;
     }
     evict(cache);
@@ -370,23 +347,20 @@ EnvironmentMaps bakeThroughCache(const IblCacheConfig& cache,
                                  const std::function<const IblBaker&()>& baker,
                                  const Image& equirect, const IblSettings& settings,
                                  CacheOutcome* outcome) {
-    CacheOutcome result = CacheOutcome::Off;
-    EnvironmentMaps maps;
-    if (cache.enabled()) {
-        Hash128 key = iblCacheKey(equirect, settings);
-        bool rejected = false;
-        if (std::optional<EnvironmentMaps> hit =
-                loadIblCacheEntry(cache, key, equirect, settings, &rejected)) {
-            if (outcome) *outcome = CacheOutcome::Hit;
-            return std::move(*hit);
-        }
-        result = rejected ? CacheOutcome::Rejected : CacheOutcome::Miss;
-        maps = baker().bake(equirect, settings);
-        storeIblCacheEntry(cache, key, maps);
-    } else {
-        maps = baker().bake(equirect, settings);
+    if (!cache.enabled()) {
+        if (outcome) *outcome = CacheOutcome::Off;
+        return baker().bake(equirect, settings);
     }
-    if (outcome) *outcome = result;
+    Hash128 key = iblCacheKey(equirect, settings);
+    bool rejected = false;
+    if (std::optional<EnvironmentMaps> hit =
+            loadIblCacheEntry(cache, key, equirect, settings, &rejected)) {
+        if (outcome) *outcome = CacheOutcome::Hit;
+        return std::move(*hit);
+    }
+    if (outcome) *outcome = rejected ? CacheOutcome::Rejected : CacheOutcome::Miss;
+    EnvironmentMaps maps = baker().bake(equirect, settings);
+    storeIblCacheEntry(cache, key, maps);
     return maps;
 }
 

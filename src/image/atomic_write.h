@@ -1,5 +1,6 @@
-// atomic_write.h — internal to src/image: write a file through a temporary sibling and rename it
-// into place, so readers never see a half-written image and a failure leaves nothing behind.
+// atomic_write.h — internal to src/image and the IBL cache's entries: write a file through a
+// temporary sibling and rename it into place, so readers never see a half-written file and a
+// failure leaves nothing behind.
 #pragma once
 
 #include <filesystem>
