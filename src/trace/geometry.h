@@ -3,7 +3,6 @@
 // the two (no virtual call per ray); TraceGeometry holds one of them.
 #pragma once
 
-#include <limits>
 #include <memory>
 
 #include <glm/glm.hpp>
@@ -39,15 +38,9 @@ struct SurfaceFrame {
 // increasing azimuth of equirect.glsl, phi = atan2(x, -z), i.e. dP/dphi ~ (-P.z, 0, P.x): the
 // glTF UV sphere's u runs along that azimuth, so its tangents (along increasing u) agree.
 struct SphereGeometry {
-    // Camera rays per intersectPacket call in the tracer: one, as the analytic test is cheaper
-    // than gathering rays into packets.
-    static constexpr int kCameraRaysPerPacket = 1;
+    // The tracer traces its camera rays one by one: the analytic test is cheaper than gathering
+    // rays into packets.
     bool intersect(const Ray& ray, float tMax, RayHit& hit) const;
-    // intersect() of each of `count` (<= kRayPacketSize) rays; found[i] says whether ray i hit.
-    void intersectPacket(const Ray* rays, int count, RayHit* hits, bool* found) const {
-        for (int i = 0; i < count; ++i)
-            found[i] = intersect(rays[i], std::numeric_limits<float>::infinity(), hits[i]);
-    }
     bool occluded(const Ray& ray, float tMax) const;
     SurfaceFrame frame(const Ray& ray, const RayHit& hit) const;
     // Offset of a spawned ray's origin along the geometric normal: float rounding of |P| ~ 1.

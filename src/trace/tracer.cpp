@@ -27,8 +27,8 @@ struct FilmContext {
     Background background;
 };
 
-// kPacket: camera rays per intersectPacket call (1: intersect() ray by ray, or
-// Geometry::kCameraRaysPerPacket).
+// kPacket: camera rays per intersectPacket call (1: intersect() ray by ray, the sphere's way;
+// MeshGeometry::kCameraRaysPerPacket).
 template <int kPacket, class Geometry>
 void renderTile(const PathIntegrator<Geometry>& integrator, const FilmContext& film, int tileX,
                 int tileY, int sampleBegin, int sampleEnd, glm::dvec3* rgb, double* lum,
@@ -171,9 +171,8 @@ void ProgressiveTracer::renderRows(int sampleBegin, int sampleEnd) {
             // Packets only for passes that fill one per pixel: a pass of one or a few samples
             // (the GUI's, the first passes of `pbrview trace`) costs less ray by ray.
             if (geometry_->sphere)
-                renderTile<SphereGeometry::kCameraRaysPerPacket>(sphere, film, tx, ty, sampleBegin,
-                                                                 sampleEnd, rgb.data(), lum.data(),
-                                                                 lumSq.data(), coverage.data());
+                renderTile<1>(sphere, film, tx, ty, sampleBegin, sampleEnd, rgb.data(), lum.data(),
+                              lumSq.data(), coverage.data());
             else if (sampleEnd - sampleBegin >= MeshGeometry::kCameraRaysPerPacket)
                 renderTile<MeshGeometry::kCameraRaysPerPacket>(mesh, film, tx, ty, sampleBegin,
                                                                sampleEnd, rgb.data(), lum.data(),
