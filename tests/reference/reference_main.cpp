@@ -24,6 +24,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "../tool_cli.h"
 #include "core/error.h"
 #include "core/material_io.h"
 #include "core/mesh.h"
@@ -60,14 +61,7 @@ Args parseArgs(int argc, char** argv) {
     app.add_option("--markdown", a.markdown, "file the table (or the budgets) is written to");
     app.add_option("--spp", a.spp, "samples per pixel")->check(CLI::Range(0, 1 << 24));
     app.add_option("--threads", a.threads, "threads (0: all cores)")->check(CLI::Range(0, 1 << 24));
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-        std::fputs(app.help().c_str(), stdout);
-        std::exit(0);
-    } catch (const CLI::ParseError& e) {
-        throw Error(std::string(e.what()) + " (modes: regenerate, table, noise, budgets)");
-    }
+    pbr::test::parseToolArgs(app, argc, argv, "regenerate, table, noise, budgets, rings");
     return a;
 }
 

@@ -23,6 +23,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "../tool_cli.h"
 #include "core/error.h"
 #include "core/material_io.h"
 #include "diff/diff_metrics.h"
@@ -55,15 +56,7 @@ Args parseArgs(int argc, char** argv) {
     // One value per --set, so that a scene name after it stays a name.
     app.add_option("--set", a.sets, "material perturbation key=value (repeatable)")
         ->allow_extra_args(false);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-        std::fputs(app.help().c_str(), stdout);
-        std::exit(0);
-    } catch (const CLI::ParseError& e) {
-        throw Error(std::string(e.what()) +
-                    " (modes: check, rebaseline, measure, sensitivity, lint)");
-    }
+    pbr::test::parseToolArgs(app, argc, argv, "check, rebaseline, measure, sensitivity, lint");
     return a;
 }
 
