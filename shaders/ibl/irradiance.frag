@@ -1,10 +1,14 @@
 // irradiance.frag — the diffuse irradiance cube (all six faces in one draw, face_atlas.glsl),
 // stored as E(n) / pi (the cosine-weighted mean radiance, so that a Lambertian albedo times the
-// lookup is the outgoing radiance). Irradiance is smooth (the clamped cosine is a low-pass filter,
-// Ramamoorthi & Hanrahan 2001), so it is integrated exactly, texel by texel, over a low mip of the
-// environment cube (every texel of all six faces, with its exact solid angle; texel_table.frag)
-// instead of by Monte Carlo: a studio map's small, bright lights then cannot be missed or
-// over-counted.
+// lookup is the outgoing radiance), and in the same sum the moments that give Burley's diffuse
+// lobe exactly (shared/diffuse_moments.glsl), per pi: attachment 1 = E_F(n) = int L NoL F_L
+// (F_L = (1 - NoL)^5, per colour), 2 = M0(n) = int L NoL l, 3 = M_F(n) = int L NoL F_L l (world
+// vectors of the radiance's luminance; the raster gives them the colour of E0 and E_F).
+// Irradiance is smooth (the clamped cosine is a low-pass filter, Ramamoorthi & Hanrahan 2001),
+// and so are the moments (their kernels are the cosine times smooth factors), so they are
+// integrated exactly, texel by texel, over a low mip of the environment cube (every texel of all
+// six faces, with its exact solid angle; texel_table.frag) instead of by Monte Carlo: a studio
+// map's small, bright lights then cannot be missed or over-counted.
 #include "../shared/bridge.glsl"
 #include "../shared/math.glsl"
 #include "cube_face.glsl"
@@ -13,13 +17,16 @@
 
 uniform float uSize;
 
-out vec4 fragColor;
+layout(location = 0) out vec4 outIrradiance;
+layout(location = 1) out vec4 outHorizonIrradiance;
+layout(location = 2) out vec4 outIrradianceMoment;
+layout(location = 3) out vec4 outHorizonMoment;
 
 void main() {
     AtlasTexel atlas = atlasTexel(ivec2(gl_FragCoord.xy), int(uSize));
     if (atlas.face < 0) discard;
     vec3 N = cubeFaceDirection(atlas.face, atlasFaceCoords(atlas, uSize));
-    vec3 sum = vec3(0.0f);
+    vec3 sum = vec3(0.0f), horizon = vec3(0.0f), moment = vec3(0.0f), horizonMoment = vec3(0.0f);
     for (int y = 0; y < 6 * uTableSize; ++y) {
         ivec2 row = tableRow(y);
         for (int x0 = 0; x0 < uTableSize; x0 += TEXEL_RUN) {
@@ -28,9 +35,17 @@ void main() {
             vec4 texel = tableDirection(row.x, row.y + x);
             float NoL = dot(N, texel.xyz);
             if (NoL <= 0.0f) continue;
-            sum += tableRadiance(row.x, row.y + x) * (NoL * texel.w);
+            vec3 radiance = tableRadiance(row.x, row.y + x) * (NoL * texel.w);
+            vec3 horizonRadiance = radiance * pow5(1.0f - NoL);
+            sum += radiance;
+            horizon += horizonRadiance;
+            moment += luminance(radiance) * texel.xyz;
+            horizonMoment += luminance(horizonRadiance) * texel.xyz;
           }
         }
     }
-    fragColor = vec4(sum * INV_PI, 1.0f);
+    outIrradiance = vec4(sum * INV_PI, 1.0f);
+    outHorizonIrradiance = vec4(horizon * INV_PI, 1.0f);
+    outIrradianceMoment = vec4(moment * INV_PI, 1.0f);
+    outHorizonMoment = vec4(horizonMoment * INV_PI, 1.0f);
 }

@@ -8,16 +8,25 @@
 // [4] The transmitted lookups follow the chords of a sphere (Filament's "solid sphere" idea,
 //     with the exact exit normal and internal reflections).
 // [5] Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", sec. 4.9.3 and listing 26: the
-//     dominant direction of the Disney diffuse lobe; listing 22, the specular one, only for rough
-//     lobes (specularLean).
+//     dominant direction of the Disney diffuse lobe (now only for the subsurface and sheen
+//     lobes); listing 22, the specular one, only for rough lobes (specularLean).
+// [6] Burley's diffuse lobe is a polynomial in l.v and (1 - NoL)^5: its integral is a sum of
+//     baked moments of the environment (shared/diffuse_moments.glsl).
 // Includers define msTableTexel and include shared/bsdf.glsl first. PBR_NO_CLEARCOAT and
 // PBR_NO_TRANSMISSION leave out those lobes' code for materials without them (llvmpipe
 // executes both sides of a branch; raster/renderer.cpp compiles one program per variant).
 #ifndef PBR_RASTER_IBL_SHADING_GLSL
 #define PBR_RASTER_IBL_SHADING_GLSL
 
+#include "../shared/diffuse_moments.glsl"
+
 uniform samplerCube uPrefiltered;
 uniform samplerCube uIrradiance;  // E(n) / pi
+// The moments of Burley's lobe, per pi (irradiance.frag): E_F(n) (rgb), M0(n), M_F(n) (world
+// vectors of the luminance).
+uniform samplerCube uHorizonIrradiance;
+uniform samplerCube uIrradianceMoment;
+uniform samplerCube uHorizonMoment;
 uniform sampler2D uEquirect;      // the source map at full resolution, with mips
 uniform sampler2D uDfgLut;        // A, B, Burley albedo, HK albedo over (NoV, roughness)
 uniform sampler2D uCoatLut;       // sheen albedo (NoV), clearcoat albedo (NoV, gloss)
@@ -61,6 +70,27 @@ vec3 equirectFootprintRadiance(vec3 d, float width) {
 }
 vec3 diffuseIrradiance(vec3 n) { return textureLod(uIrradiance, envDirection(n), 0.0f).rgb; }
 
+// Burley's diffuse lobe against the environment, per unit albedo [6]: the moment sum over the
+// baked E0, E_F, M0, M_F (the second moment takes the uniform environment's shape), scaled by
+// lutAlbedo over the same sum for a uniform environment, so that the furnace gives the LUT's
+// albedo exactly. The moment maps hold luminance vectors; each colour takes its share of E0
+// (of E_F), exact for an environment of one colour. |v.M| <= E for any v (the same luminance in
+// both), so the shares stay within [-1, 1] times E.
+vec3 burleyDiffuseRadiance(vec3 N, vec3 V, float NoV, float perceptualRoughness,
+                           float lutAlbedo) {
+    vec3 n = envDirection(N), v = envDirection(V);
+    vec3 e0 = textureLod(uIrradiance, n, 0.0f).rgb;
+    vec3 eF = textureLod(uHorizonIrradiance, n, 0.0f).rgb;
+    float m0 = dot(v, textureLod(uIrradianceMoment, n, 0.0f).xyz);
+    float mF = dot(v, textureLod(uHorizonMoment, n, 0.0f).xyz);
+    vec3 m0c = e0 * (m0 / max(luminance(e0), 1e-8f));
+    vec3 mFc = eF * (mF / max(luminance(eF), 1e-8f));
+    BurleyMomentWeights w = burleyMomentWeights(NoV, perceptualRoughness);
+    vec3 sum = w.irradiance * e0 + w.horizon * eF + w.moment * m0c + w.horizonMoment * mFc +
+               w.horizonSecond * horizonSecondShape(NoV) * eF;
+    return max(sum, vec3(0.0f)) * (lutAlbedo / burleyMomentAlbedo(w, NoV));
+}
+
 // Texture coordinates of the LUTs' layout (lut_integrands.glsl): NoV at texel centres, rows at
 // y = j / (N - 1), so y = 0 and 1 land on the first and last row's centres.
 vec2 lutCoord(float NoV, float y) {
@@ -71,8 +101,9 @@ vec2 lutCoord(float NoV, float y) {
 // N, T, B: world-space shading frame (T along alphaX); V: unit direction toward the eye;
 // clearcoatGloss: the material's, the coat LUT's y axis.
 // Burley's retro-reflection makes the diffuse lobe's weight lean toward V as roughness grows; the
-// irradiance is read along Frostbite's fitted dominant direction [5, listing 26] (alpha = the
-// GGX alpha of the diffuse roughness). A uniform environment is unaffected.
+// subsurface and sheen lobes read the irradiance along Frostbite's fitted dominant direction [5,
+// listing 26] (alpha = the GGX alpha of the diffuse roughness). A uniform environment is
+// unaffected.
 vec3 diffuseDominantDirection(vec3 N, vec3 V, float NoV, float alpha) {
     float a = 1.02341f * alpha - 1.51174f;
     float b = -0.511705f * alpha + 0.755868f;
@@ -259,11 +290,13 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // x: sheen albedo (the same in every row), w: the Burley albedo's Fw-weighted part.
     vec4 coatLut = texture(uCoatLut, lutCoord(NoV, p.perceptualRoughness));
 
-    // Diffuse: Burley / HK directional albedo x irradiance; sheen likewise.
+    // Diffuse: Burley's lobe from the moments [6]; the HK lobe and sheen as directional albedo x
+    // irradiance along the dominant direction.
     vec4 dfgDiffuse = texture(uDfgLut, lutCoord(NoV, p.perceptualRoughness));
-    float diffuseAlbedo = mix(dfgDiffuse.z, dfgDiffuse.w, p.subsurface);
+    vec3 diffuse = burleyDiffuseRadiance(N, V, NoV, p.perceptualRoughness, dfgDiffuse.z);
+    if (p.subsurface > 0.0f) diffuse = mix(diffuse, dfgDiffuse.w * irradiance, p.subsurface);
     // The near-diffuse lobes under a clearcoat: Burley/HK diffuse, sheen and multiple scattering.
-    vec3 broad = (p.diffuseColor * diffuseAlbedo + p.sheenColor * coatLut.x) * irradiance;
+    vec3 broad = p.diffuseColor * diffuse + p.sheenColor * coatLut.x * irradiance;
 
     // GGX specular [1] and its multiple-scattering lobe [2].
     vec3 dRdx = dFdx(R), dRdy = dFdy(R);

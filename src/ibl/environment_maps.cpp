@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "core/shading.h"
@@ -78,22 +80,44 @@ FaceAtlas faceAtlas(int size) {
     return atlas;
 }
 
-// drawFaces through the face atlas, for programs that include face_atlas.glsl.
-void drawFaceAtlas(GLuint fbo, GLuint cube, int level, int size, const gl::Program& program) {
+// drawFaces through the face atlas, for programs that include face_atlas.glsl: output i of the
+// program goes to level `level` of cubes[i] (all of face `size`).
+void drawFaceAtlas(GLuint fbo, std::initializer_list<GLuint> cubes, int level, int size,
+                   const gl::Program& program) {
     FaceAtlas layout = faceAtlas(size);
-    gl::Texture atlas = gl::createTexture(GL_TEXTURE_2D);
-    // The cube's format, so that the copy is the texels a draw into the face would have written.
-    glTextureStorage2D(atlas.id(), 1, GL_RGBA16F, layout.width, layout.height);
-    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, atlas.id(), 0);
+    std::vector<gl::Texture> atlases;
+    std::vector<GLenum> buffers;
+    for (size_t i = 0; i < cubes.size(); ++i) {
+        atlases.push_back(gl::createTexture(GL_TEXTURE_2D));
+        // The cube's format, so that the copy is the texels a draw into the face would have
+        // written.
+        glTextureStorage2D(atlases.back().id(), 1, GL_RGBA16F, layout.width, layout.height);
+        GLenum attachment = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
+        glNamedFramebufferTexture(fbo, attachment, atlases.back().id(), 0);
+        buffers.push_back(attachment);
+    }
+    glNamedFramebufferDrawBuffers(fbo, static_cast<GLsizei>(buffers.size()), buffers.data());
     gl::checkFramebuffer("an environment face atlas");
     glViewport(0, 0, layout.width, layout.height);
     program.set("uSize", static_cast<float>(size));
     glUniform2iv(program.location("uFaceOrigin"), 6, layout.origins);
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    for (int face = 0; face < 6; ++face)
-        glCopyImageSubData(atlas.id(), GL_TEXTURE_2D, 0, layout.origins[2 * face],
-                           layout.origins[2 * face + 1], 0, cube, GL_TEXTURE_CUBE_MAP, level, 0, 0,
-                           face, size, size, 1);
+    size_t i = 0;
+    for (GLuint cube : cubes) {
+        for (int face = 0; face < 6; ++face)
+            glCopyImageSubData(atlases[i].id(), GL_TEXTURE_2D, 0, layout.origins[2 * face],
+                               layout.origins[2 * face + 1], 0, cube, GL_TEXTURE_CUBE_MAP, level, 0,
+                               0, face, size, size, 1);
+        ++i;
+    }
+    // Back to one target for the next pass.
+    for (size_t k = 1; k < cubes.size(); ++k)
+        glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(k), 0, 0);
+    const GLenum first = GL_COLOR_ATTACHMENT0;
+    glNamedFramebufferDrawBuffers(fbo, 1, &first);
+}
+void drawFaceAtlas(GLuint fbo, GLuint cube, int level, int size, const gl::Program& program) {
+    drawFaceAtlas(fbo, {cube}, level, size, program);
 }
 
 // One cube mip as texel_table.frag's two n x 6n tables (RGBA32F: the directions need the
@@ -236,6 +260,7 @@ void allocateEnvironmentTextures(EnvironmentMaps& maps) {
     glTextureParameteri(maps.equirect.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     maps.prefiltered = cubeTexture(maps.prefilterSize, maps.prefilterLevels);
     maps.irradiance = cubeTexture(maps.irradianceSize, 1);
+    for (gl::Texture& moment : maps.diffuseMoments) moment = cubeTexture(maps.irradianceSize, 1);
 }
 
 EnvironmentMaps bakeLayout(int width, int height, const IblSettings& settings) {
@@ -345,11 +370,14 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
         times.prefilter.push_back(clock.lap());
     }
 
-    // 3. Irradiance / pi.
+    // 3. Irradiance / pi and the diffuse moments, in one sum.
     const TexelTable& irradianceTable = tableOfSize(settings.irradianceSourceSize);
     irradiance_.use();
     useTexelTable(irradiance_, irradianceTable);
-    drawFaceAtlas(fbo.id(), maps.irradiance.id(), 0, settings.irradianceSize, irradiance_);
+    drawFaceAtlas(fbo.id(),
+                  {maps.irradiance.id(), maps.diffuseMoments[0].id(), maps.diffuseMoments[1].id(),
+                   maps.diffuseMoments[2].id()},
+                  0, settings.irradianceSize, irradiance_);
     times.irradiance = clock.lap();
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -1,6 +1,7 @@
 // environment_maps.h — the per-environment half of split-sum IBL, built on the GPU when an
 // environment is set (never per frame): equirect -> cube with mips, the GGX-prefiltered specular
-// cube mip chain (prefilter.frag) and the diffuse irradiance cube (irradiance.frag). The
+// cube mip chain (prefilter.frag) and the diffuse irradiance cube with its moments
+// (irradiance.frag). The
 // prefiltered levels and the irradiance draw all six faces in one draw into a 2D face atlas and
 // copy them into the cube: llvmpipe splits a draw into 64x64-pixel tiles and hands whole tiles to
 // its threads, so a face of <= 64^2 drawn alone ran on one of the two threads.
@@ -54,6 +55,10 @@ struct EnvironmentMaps {
     gl::Texture cube;
     gl::Texture prefiltered;  // RGBA16F cube, prefilterLevels mips
     gl::Texture irradiance;   // RGBA16F cube, E(n) / pi
+    // RGBA16F cubes of irradianceSize, baked in the irradiance's sum (irradiance.frag): the
+    // moments that give Burley's diffuse lobe exactly (shared/diffuse_moments.glsl), per pi:
+    // [0] E_F (rgb), [1] M0 and [2] M_F (world vectors of the luminance).
+    gl::Texture diffuseMoments[3];
     int cubeSize = 0, prefilterSize = 0, prefilterLevels = 0, irradianceSize = 0;
 };
 

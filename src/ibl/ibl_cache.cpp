@@ -21,12 +21,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Bump when the file layout below changes.
-constexpr uint32_t kFormatVersion = 1;
+// Bump when the file layout below changes (2: the diffuse moment cubes after the irradiance).
+constexpr uint32_t kFormatVersion = 2;
 constexpr char kMagic[8] = {'P', 'B', 'R', 'V', 'I', 'B', 'L', '\n'};
 
 // The fixed-size header; the payload follows: the equirect's mips 1.. (RGBA32F; mip 0 is the
-// caller's image), the prefiltered mips and the irradiance (RGBA16F, six faces per level), each
+// caller's image), the prefiltered mips, the irradiance and its three diffuse moment cubes
+// (RGBA16F, six faces per level), each
 // level tightly packed as glGetTextureImage returns it. The bake's source cube (two thirds of
 // the bytes) is left out: nothing samples it after the bake, and every byte read costs llvmpipe
 // a fresh page of texture memory.
@@ -66,6 +67,7 @@ std::vector<Level> payloadLevels(const EnvironmentMaps& maps) {
     };
     cube(maps.prefiltered, maps.prefilterSize, maps.prefilterLevels);
     cube(maps.irradiance, maps.irradianceSize, 1);
+    for (const gl::Texture& moment : maps.diffuseMoments) cube(moment, maps.irradianceSize, 1);
     return levels;
 }
 

@@ -101,7 +101,17 @@ void checkBsdfParamsUploaded(const gl::Program& program) {
 }
 
 // Texture units of the shading pass.
-enum Unit : GLuint { kMsTable, kDfg, kCoat, kPrefiltered, kIrradiance, kEquirect };
+enum Unit : GLuint {
+    kMsTable,
+    kDfg,
+    kCoat,
+    kPrefiltered,
+    kIrradiance,
+    kEquirect,
+    kDiffuseMoments  // three units, EnvironmentMaps::diffuseMoments
+};
+const char* const kDiffuseMomentUniforms[3] = {"uHorizonIrradiance", "uIrradianceMoment",
+                                               "uHorizonMoment"};
 
 // The roughness level the "blur" background shows.
 constexpr float kBlurRoughness = 0.5f;
@@ -156,6 +166,8 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p) const 
     program.set("uPrefiltered", static_cast<int>(kPrefiltered));
     program.set("uIrradiance", static_cast<int>(kIrradiance));
     program.set("uEquirect", static_cast<int>(kEquirect));
+    for (int i = 0; i < 3; ++i)
+        program.set(kDiffuseMomentUniforms[i], static_cast<int>(kDiffuseMoments) + i);
     checkBsdfParamsUploaded(program);
     return shadingVariants_.emplace(key, std::move(program)).first->second;
 }
@@ -256,6 +268,8 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     glBindTextureUnit(kPrefiltered, environment_.prefiltered.id());
     glBindTextureUnit(kIrradiance, environment_.irradiance.id());
     glBindTextureUnit(kEquirect, environment_.equirect.id());
+    for (GLuint i = 0; i < 3; ++i)
+        glBindTextureUnit(kDiffuseMoments + i, environment_.diffuseMoments[i].id());
     glBindVertexArray(meshVao_.id());
     glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
     glDisable(GL_CULL_FACE);

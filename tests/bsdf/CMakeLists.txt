@@ -1,5 +1,6 @@
 add_executable(bsdf_tests
     bsdf_test_util.cpp
+    diffuse_moments_test.cpp
     energy_test.cpp
     finite_test.cpp
     golden_test.cpp

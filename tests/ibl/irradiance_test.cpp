@@ -72,6 +72,68 @@ TEST(Irradiance, GpuCubeMatchesBruteForce) {
     }
 }
 
+// The diffuse moments per pi over the equirect's texels (irradiance.frag): E_F (rgb) and the
+// luminance vectors M0, M_F.
+struct Moments {
+    glm::dvec3 horizon{0.0}, moment{0.0}, horizonMoment{0.0};
+};
+Moments bruteForceMoments(const Image& env, glm::vec3 n) {
+    Moments m;
+    for (int y = 0; y < env.height; ++y) {
+        float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(env.height);
+        double dOmega = static_cast<double>(shading::equirectSolidAngleDensity(v)) /
+                        (static_cast<double>(env.width) * env.height);
+        for (int x = 0; x < env.width; ++x) {
+            float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(env.width);
+            glm::vec3 d = shading::equirectDirectionFromUv(glm::vec2(u, v));
+            double c = static_cast<double>(glm::dot(n, d));
+            if (c <= 0.0) continue;
+            glm::dvec3 radiance = glm::dvec3(glm::vec3(env.at(x, y))) * (c * dOmega / M_PI);
+            double fl = std::pow(1.0 - c, 5.0);
+            double lum = glm::dot(radiance, glm::dvec3(0.2126, 0.7152, 0.0722));
+            m.horizon += radiance * fl;
+            m.moment += lum * glm::dvec3(d);
+            m.horizonMoment += lum * fl * glm::dvec3(d);
+        }
+    }
+    return m;
+}
+
+// The moment cubes against the brute force, relative to the irradiance's luminance at the same
+// normal (the scale the raster's sum weighs them by; |M| <= E).
+TEST(Irradiance, DiffuseMomentsMatchBruteForce) {
+    for (const char* name : {"studio", "outdoor"}) {
+        Image env = loadEnvironment(name);
+        auto context = gl::createHeadlessContext(gl::Backend::OSMesa);
+        ibl::IblBaker baker;
+        ibl::EnvironmentMaps maps = baker.bake(env);
+        float worst[3] = {0.0f, 0.0f, 0.0f};
+        for (int face = 0; face < 6; ++face) {
+            glm::vec3 e0 = bruteForceIrradiance(env, kFaceNormals[face]);
+            float scale = std::max(shading::luminance(e0), 1e-6f);
+            Moments ref = bruteForceMoments(env, kFaceNormals[face]);
+            glm::vec3 refs[3] = {glm::vec3(ref.horizon), glm::vec3(ref.moment),
+                                 glm::vec3(ref.horizonMoment)};
+            for (int k = 0; k < 3; ++k) {
+                glm::vec3 gpu = faceCentre(ibl::readCubeFace(maps.diffuseMoments[k].id(), face, 0));
+                float e = glm::length(gpu - refs[k]) / scale;
+                std::printf("%s face %d moment %d gpu %.4f %.4f %.4f ref %.4f %.4f %.4f err %.4f\n",
+                            name, face, k, double(gpu.x), double(gpu.y), double(gpu.z),
+                            double(refs[k].x), double(refs[k].y), double(refs[k].z), double(e));
+                worst[k] = std::max(worst[k], e);
+            }
+        }
+        // Measured worst (per E0's luminance, studio; outdoor 0.005/0.008/0.002): E_F 0.120,
+        // M0 0.039, M_F 0.067, at the faces whose horizon studio's small lights sit near: the
+        // 32^2 source mip moves a light by up to 1.8 degrees, and (1 - NoL)^5 weighs the
+        // horizon most. A missing map or a vector in the wrong frame is off by about the moment
+        // itself (E_F 0.1-0.3 of E0 on those faces, M0 0.5-1.2, M_F 0.05-0.3).
+        EXPECT_LT(worst[0], 0.15f) << name;
+        EXPECT_LT(worst[1], 0.05f) << name;
+        EXPECT_LT(worst[2], 0.08f) << name;
+    }
+}
+
 // The prefiltered level's target (Karis 2013 eq. 4 with V = N = R): the NoL-weighted mean of
 // L over the GGX lobe, sum L D(h) NoL dOmega / sum D(h) NoL dOmega, h = normalize(N + l).
 glm::vec3 bruteForcePrefiltered(const Image& env, glm::vec3 n, float perceptualRoughness) {
