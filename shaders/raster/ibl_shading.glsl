@@ -7,11 +7,12 @@
 // [3] Walter et al. 2007, "Microfacet Models for Refraction", eq. 14: the reflection Jacobian.
 // [4] The transmitted lookups follow the chords of a sphere (Filament's "solid sphere" idea,
 //     with the exact exit normal and internal reflections).
-// [5] Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", sec. 4.9.3 and listing 26: the
-//     dominant direction of the Disney diffuse lobe (now only for the subsurface and sheen
-//     lobes); listing 22, the specular one, only for rough lobes (specularLean).
+// [5] Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", sec. 4.9.3, listing 22: the
+//     dominant direction of rough specular lobes (specularLean). (Its listing 26, the diffuse
+//     one, gave way to [6]: matte_white relMAE studio 0.048 -> 0.011.)
 // [6] Burley's diffuse lobe is a polynomial in l.v and (1 - NoL)^5: its integral is a sum of
-//     baked moments of the environment (shared/diffuse_moments.glsl).
+//     baked moments of the environment (shared/diffuse_moments.glsl); the HK lobe and sheen are
+//     read through the same maps by their NoL profile and centroid.
 // Includers define msTableTexel and include shared/bsdf.glsl first. PBR_NO_CLEARCOAT and
 // PBR_NO_TRANSMISSION leave out those lobes' code for materials without them (llvmpipe
 // executes both sides of a branch; raster/renderer.cpp compiles one program per variant).
@@ -70,25 +71,57 @@ vec3 equirectFootprintRadiance(vec3 d, float width) {
 }
 vec3 diffuseIrradiance(vec3 n) { return textureLod(uIrradiance, envDirection(n), 0.0f).rgb; }
 
-// Burley's diffuse lobe against the environment, per unit albedo [6]: the moment sum over the
-// baked E0, E_F, M0, M_F (the second moment takes the uniform environment's shape), scaled by
-// lutAlbedo over the same sum for a uniform environment, so that the furnace gives the LUT's
-// albedo exactly. The moment maps hold luminance vectors; each colour takes its share of E0
-// (of E_F), exact for an environment of one colour. |v.M| <= E for any v (the same luminance in
-// both), so the shares stay within [-1, 1] times E.
-vec3 burleyDiffuseRadiance(vec3 N, vec3 V, float NoV, float perceptualRoughness,
-                           float lutAlbedo) {
+// The baked moments at a normal [6], in colour: E0, E_F and the dot products of M0 and M_F with
+// the view (moment, horizonMoment) and of M0 with the normal (normalMoment). The maps hold
+// luminance vectors; each colour takes its share of E0 (of E_F), exact for an environment of
+// one colour. |d.M| <= E for any unit d (the same luminance in both), so the shares stay
+// within [-1, 1] times E.
+struct DiffuseMoments {
+    vec3 irradiance, horizon, moment, horizonMoment, normalMoment;
+};
+DiffuseMoments readDiffuseMoments(vec3 N, vec3 V) {
     vec3 n = envDirection(N), v = envDirection(V);
-    vec3 e0 = textureLod(uIrradiance, n, 0.0f).rgb;
-    vec3 eF = textureLod(uHorizonIrradiance, n, 0.0f).rgb;
-    float m0 = dot(v, textureLod(uIrradianceMoment, n, 0.0f).xyz);
-    float mF = dot(v, textureLod(uHorizonMoment, n, 0.0f).xyz);
-    vec3 m0c = e0 * (m0 / max(luminance(e0), 1e-8f));
-    vec3 mFc = eF * (mF / max(luminance(eF), 1e-8f));
+    DiffuseMoments m;
+    m.irradiance = textureLod(uIrradiance, n, 0.0f).rgb;
+    m.horizon = textureLod(uHorizonIrradiance, n, 0.0f).rgb;
+    vec3 m0 = textureLod(uIrradianceMoment, n, 0.0f).xyz;
+    vec3 mF = textureLod(uHorizonMoment, n, 0.0f).xyz;
+    vec3 e0Share = m.irradiance / max(luminance(m.irradiance), 1e-8f);
+    vec3 eFShare = m.horizon / max(luminance(m.horizon), 1e-8f);
+    m.moment = e0Share * dot(v, m0);
+    m.normalMoment = e0Share * dot(n, m0);
+    m.horizonMoment = eFShare * dot(v, mF);
+    return m;
+}
+
+// Burley's diffuse lobe against the environment, per unit albedo [6]: the moment sum (the
+// second moment takes the uniform environment's shape), scaled by lutAlbedo over the same sum
+// for a uniform environment, so that the furnace gives the LUT's albedo exactly.
+vec3 burleyDiffuseRadiance(DiffuseMoments m, float NoV, float perceptualRoughness,
+                           float lutAlbedo) {
     BurleyMomentWeights w = burleyMomentWeights(NoV, perceptualRoughness);
-    vec3 sum = w.irradiance * e0 + w.horizon * eF + w.moment * m0c + w.horizonMoment * mFc +
-               w.horizonSecond * horizonSecondShape(NoV) * eF;
+    vec3 sum = w.irradiance * m.irradiance + w.horizon * m.horizon + w.moment * m.moment +
+               w.horizonMoment * m.horizonMoment +
+               w.horizonSecond * horizonSecondShape(NoV) * m.horizon;
     return max(sum, vec3(0.0f)) * (lutAlbedo / burleyMomentAlbedo(w, NoV));
+}
+
+// The HK subsurface lobe per unit albedo: its NoL profile as 1 + g NoL (subsurfaceProfileSlope),
+// normalised to the LUT albedo as burleyDiffuseRadiance.
+vec3 subsurfaceDiffuseRadiance(DiffuseMoments m, float NoV, float perceptualRoughness,
+                               float lutAlbedo) {
+    float g = subsurfaceProfileSlope(NoV, perceptualRoughness);
+    return max(m.irradiance + g * m.normalMoment, vec3(0.0f)) *
+           (lutAlbedo / (1.0f + (2.0f / 3.0f) * g));
+}
+
+// The irradiance along the sheen lobe's centroid (sheenCentroid), per pi.
+vec3 sheenIrradiance(vec3 N, vec3 T, vec3 V, float NoV) {
+    vec3 toward = V - N * NoV;
+    float len2 = dot(toward, toward);
+    toward = len2 > 1e-8f ? toward * inversesqrt(len2) : T;
+    vec2 c = sheenCentroid(NoV);
+    return diffuseIrradiance(normalize(c.x * N + c.y * toward));
 }
 
 // Texture coordinates of the LUTs' layout (lut_integrands.glsl): NoV at texel centres, rows at
@@ -96,19 +129,6 @@ vec3 burleyDiffuseRadiance(vec3 N, vec3 V, float NoV, float perceptualRoughness,
 vec2 lutCoord(float NoV, float y) {
     float n = float(textureSize(uDfgLut, 0).y);
     return vec2(NoV, (saturate(y) * (n - 1.0f) + 0.5f) / n);
-}
-
-// N, T, B: world-space shading frame (T along alphaX); V: unit direction toward the eye;
-// clearcoatGloss: the material's, the coat LUT's y axis.
-// Burley's retro-reflection makes the diffuse lobe's weight lean toward V as roughness grows; the
-// subsurface and sheen lobes read the irradiance along Frostbite's fitted dominant direction [5,
-// listing 26] (alpha = the GGX alpha of the diffuse roughness). A uniform environment is
-// unaffected.
-vec3 diffuseDominantDirection(vec3 N, vec3 V, float NoV, float alpha) {
-    float a = 1.02341f * alpha - 1.51174f;
-    float b = -0.511705f * alpha + 0.755868f;
-    float t = saturate((NoV * a + b) * alpha);
-    return normalize(mix(N, V, t));
 }
 
 // The GGX lobe reflected about the normal distribution, seen in L ([3],
@@ -276,11 +296,11 @@ float specularLean(float alpha, float perceptualRoughness, float f0A, float B) {
     return mix(1.0f, lean, kSpecularLeanStrength * weight);
 }
 
+// N, T, B: world-space shading frame (T along alphaX); V: unit direction toward the eye;
+// clearcoatGloss: the material's, the coat LUT's y axis.
 vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss) {
     float NoV = clamp(dot(N, V), 1e-4f, 1.0f);
     if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * diffuseIrradiance(N);
-    vec3 irradiance = diffuseIrradiance(
-        diffuseDominantDirection(N, V, NoV, sqr(p.perceptualRoughness)));
 
     vec3 R = reflect(-V, N);
     float albedoRoughness = p.alphaX == p.alphaY
@@ -290,13 +310,19 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // x: sheen albedo (the same in every row), w: the Burley albedo's Fw-weighted part.
     vec4 coatLut = texture(uCoatLut, lutCoord(NoV, p.perceptualRoughness));
 
-    // Diffuse: Burley's lobe from the moments [6]; the HK lobe and sheen as directional albedo x
-    // irradiance along the dominant direction.
+    // Diffuse: Burley's and the HK lobe from the moments [6]; sheen as its albedo x the
+    // irradiance along its centroid.
     vec4 dfgDiffuse = texture(uDfgLut, lutCoord(NoV, p.perceptualRoughness));
-    vec3 diffuse = burleyDiffuseRadiance(N, V, NoV, p.perceptualRoughness, dfgDiffuse.z);
-    if (p.subsurface > 0.0f) diffuse = mix(diffuse, dfgDiffuse.w * irradiance, p.subsurface);
+    DiffuseMoments moments = readDiffuseMoments(N, V);
+    vec3 diffuse = burleyDiffuseRadiance(moments, NoV, p.perceptualRoughness, dfgDiffuse.z);
+    if (p.subsurface > 0.0f)
+        diffuse = mix(diffuse,
+                      subsurfaceDiffuseRadiance(moments, NoV, p.perceptualRoughness, dfgDiffuse.w),
+                      p.subsurface);
     // The near-diffuse lobes under a clearcoat: Burley/HK diffuse, sheen and multiple scattering.
-    vec3 broad = p.diffuseColor * diffuse + p.sheenColor * coatLut.x * irradiance;
+    vec3 broad = p.diffuseColor * diffuse;
+    if (maxComponent(p.sheenColor) > 0.0f)
+        broad += p.sheenColor * coatLut.x * sheenIrradiance(N, T, V, NoV);
 
     // GGX specular [1] and its multiple-scattering lobe [2].
     vec3 dRdx = dFdx(R), dRdy = dFdy(R);

@@ -65,4 +65,26 @@ FN float burleyMomentAlbedo(BurleyMomentWeights w, float NoV) {
            w.horizonSecond * eF * horizonSecondShape(NoV);
 }
 
+// The Hanrahan-Krueger subsurface lobe (Fd_SubsurfaceHK) has 1 / (NoL + NoV) in it, no
+// polynomial, so it is not expanded: its shape in NoL is read as a + b NoL, with b / a chosen so
+// that the lobe's NoL-weighted mean NoL (its centroid along n) is the HK lobe's, i.e.
+// (1/3 + g/4) / (1/2 + g/3) = mean NoL for g = b / a. Then int L HK NoL ~ albedo (E0 + g n.M0) /
+// (1 + 2 g / 3) (per pi; the denominator is the same sum for a uniform environment). g is a fit
+// over (NoV, roughness) of the centroid's g from a quadrature of Fd_SubsurfaceHK (0.05 <= NoV <=
+// 1, roughness 0 to 1; tests/bsdf/diffuse_moments_test.cpp measures the fit's error). The lobe
+// is flatter than the cosine (g < 0): it weighs the horizon more. Its lean toward V (a centroid
+// off n by < 0.02 for NoV > 0.3) is left out.
+FN float subsurfaceProfileSlope(float NoV, float perceptualRoughness) {
+    float r = perceptualRoughness;
+    return -0.5398f - 0.2883f * r + (0.0912f + 0.6368f * r) * NoV +
+           (0.0971f - 0.4335f * r) * NoV * NoV;
+}
+
+// The sheen lobe (evalSheen: (1 - LoH)^5) peaks where l is opposite v, so it sees the
+// environment behind the surface, near the far horizon: its NoL-weighted centroid, in (n, t)
+// with t the unit tangent toward v, is about (0.46 - 0.17 NoV, -0.77) (a fit to quadrature,
+// 59 degrees from n at grazing view, 68 at NoV 0.9; the test measures it). The raster reads
+// the irradiance along it.
+FN vec2 sheenCentroid(float NoV) { return vec2(0.46f - 0.17f * NoV, -0.77f); }
+
 #endif  // PBR_SHARED_DIFFUSE_MOMENTS_GLSL
