@@ -36,11 +36,12 @@ void main() {
             float NoL = dot(N, texel.xyz);
             if (NoL <= 0.0f) continue;
             vec3 radiance = tableRadiance(row.x, row.y + x) * (NoL * texel.w);
-            vec3 horizonRadiance = radiance * pow5(1.0f - NoL);
+            float horizonWeight = pow5(1.0f - NoL);
+            vec3 weighted = luminance(radiance) * texel.xyz;
             sum += radiance;
-            horizon += horizonRadiance;
-            moment += luminance(radiance) * texel.xyz;
-            horizonMoment += luminance(horizonRadiance) * texel.xyz;
+            horizon += radiance * horizonWeight;
+            moment += weighted;
+            horizonMoment += weighted * horizonWeight;
           }
         }
     }

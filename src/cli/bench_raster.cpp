@@ -14,6 +14,7 @@
 
 #include "cli/bench.h"
 #include "core/error.h"
+#include "core/lap_clock.h"
 #include "core/scene.h"
 #include "ibl/environment_maps.h"
 #include "ibl/ibl_cache.h"
@@ -245,13 +246,17 @@ void run(const BenchOptions& o) {
     scene.view.height = height;
     renderer.draw(scene, width, height);  // warm-up: shader variants, texture residency
     glFinish();
-    std::vector<double> frames;
+    std::vector<double> frames, frameCpu;
     for (int i = 0; i < o.frames; ++i) {
         scene.camera.azimuthDeg = static_cast<float>(i) * 3.0f;  // as an orbiting user would
         start = Clock::now();
+        double cpu = processCpuMs();
         renderer.draw(scene, width, height);
         glFinish();
         frames.push_back(msSince(start));
+        // The process's CPU time (llvmpipe's threads included) moves far less than the wall time
+        // on a shared machine.
+        frameCpu.push_back(processCpuMs() - cpu);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
@@ -272,8 +277,10 @@ void run(const BenchOptions& o) {
         "| Renderer construction (LUT upload; shading programs are built on first draw) | %.0f ms "
         "| - | 1 |\n",
         constructMs);
-    std::printf("| frame: draw() at %dx%d, 4x MSAA, sphere | %.1f ms | <= 33 ms | %d |\n", width,
-                height, median(frames), o.frames);
+    std::printf(
+        "| frame: draw() at %dx%d, 4x MSAA, sphere (CPU time, all threads: %.1f ms) | %.1f ms | "
+        "<= 33 ms | %d |\n",
+        width, height, median(frameCpu), median(frames), o.frames);
 
     std::printf("\ncold start (caches warm), one run with --stage-times:%s\n", coldStages.c_str());
     printStages(stages, env, contextMs, bakerMs, firstBakeMs, gpuLutMs);
