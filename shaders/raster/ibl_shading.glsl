@@ -313,14 +313,20 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // Diffuse: Burley's and the HK lobe from the moments [6]; sheen as its albedo x the
     // irradiance along its centroid.
     vec4 dfgDiffuse = texture(uDfgLut, lutCoord(NoV, p.perceptualRoughness));
-    DiffuseMoments moments = readDiffuseMoments(N, V);
-    vec3 diffuse = burleyDiffuseRadiance(moments, NoV, p.perceptualRoughness, dfgDiffuse.z);
-    if (p.subsurface > 0.0f)
-        diffuse = mix(diffuse,
-                      subsurfaceDiffuseRadiance(moments, NoV, p.perceptualRoughness, dfgDiffuse.w),
-                      p.subsurface);
     // The near-diffuse lobes under a clearcoat: Burley/HK diffuse, sheen and multiple scattering.
-    vec3 broad = p.diffuseColor * diffuse;
+    // Metals have no diffuse lobe: PBR_NO_DIFFUSE (pbr.frag) makes this test a constant and
+    // drops the four moment reads.
+    vec3 broad = vec3(0.0f);
+    if (maxComponent(p.diffuseColor) > 0.0f) {
+        DiffuseMoments moments = readDiffuseMoments(N, V);
+        vec3 diffuse = burleyDiffuseRadiance(moments, NoV, p.perceptualRoughness, dfgDiffuse.z);
+        if (p.subsurface > 0.0f)
+            diffuse = mix(
+                diffuse,
+                subsurfaceDiffuseRadiance(moments, NoV, p.perceptualRoughness, dfgDiffuse.w),
+                p.subsurface);
+        broad = p.diffuseColor * diffuse;
+    }
     if (maxComponent(p.sheenColor) > 0.0f)
         broad += p.sheenColor * coatLut.x * sheenIrradiance(N, T, V, NoV);
 

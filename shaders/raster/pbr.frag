@@ -36,6 +36,9 @@ BsdfParams specializedParams(BsdfParams p) {
 #ifdef PBR_NO_CLEARCOAT
     p.clearcoat = 0.0f;
 #endif
+#ifdef PBR_NO_DIFFUSE
+    p.diffuseColor = vec3(0.0f);
+#endif
 #ifdef PBR_NO_SHEEN
     p.sheenColor = vec3(0.0f);
 #endif

@@ -148,6 +148,7 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p) const 
     if (lambert) defines.push_back("PBR_LAMBERT");
     if (!lambert && p.transmissionWeight == 0.0f) defines.push_back("PBR_NO_TRANSMISSION");
     if (!lambert && p.clearcoat == 0.0f) defines.push_back("PBR_NO_CLEARCOAT");
+    if (!lambert && p.diffuseColor == glm::vec3(0.0f)) defines.push_back("PBR_NO_DIFFUSE");
     if (!lambert && p.sheenColor == glm::vec3(0.0f)) defines.push_back("PBR_NO_SHEEN");
     if (!lambert && p.subsurface == 0.0f) defines.push_back("PBR_NO_SUBSURFACE");
     if (!lambert && !p.energyCompensation) defines.push_back("PBR_NO_ENERGY_COMPENSATION");
