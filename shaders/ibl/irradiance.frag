@@ -1,9 +1,10 @@
 // irradiance.frag — the diffuse irradiance cube (all six faces in one draw, face_atlas.glsl),
 // stored as E(n) / pi (the cosine-weighted mean radiance, so that a Lambertian albedo times the
 // lookup is the outgoing radiance), and in the same sum the moments that give Burley's diffuse
-// lobe exactly (shared/diffuse_moments.glsl), per pi: attachment 1 = E_F(n) = int L NoL F_L
-// (F_L = (1 - NoL)^5, per colour), 2 = M0(n) = int L NoL l, 3 = M_F(n) = int L NoL F_L l (world
-// vectors of the radiance's luminance; the raster gives them the colour of E0 and E_F).
+// lobe exactly (shared/diffuse_moments.glsl), per pi, of the radiance's luminance (the raster
+// gives them E0's colour): attachment 1 = (M0(n) = int L NoL l, a world vector; E_F(n) =
+// int L NoL F_L, F_L = (1 - NoL)^5), 2 = (M_F(n) = int L NoL F_L l, 1). E_F in colour measured
+// no better (relMAE within 0.0005 on every diffuse preset), so it shares M0's texel.
 // Irradiance is smooth (the clamped cosine is a low-pass filter, Ramamoorthi & Hanrahan 2001),
 // and so are the moments (their kernels are the cosine times smooth factors), so they are
 // integrated exactly, texel by texel, over a low mip of the environment cube (every texel of all
@@ -18,15 +19,15 @@
 uniform float uSize;
 
 layout(location = 0) out vec4 outIrradiance;
-layout(location = 1) out vec4 outHorizonIrradiance;
-layout(location = 2) out vec4 outIrradianceMoment;
-layout(location = 3) out vec4 outHorizonMoment;
+layout(location = 1) out vec4 outIrradianceMoment;
+layout(location = 2) out vec4 outHorizonMoment;
 
 void main() {
     AtlasTexel atlas = atlasTexel(ivec2(gl_FragCoord.xy), int(uSize));
     if (atlas.face < 0) discard;
     vec3 N = cubeFaceDirection(atlas.face, atlasFaceCoords(atlas, uSize));
-    vec3 sum = vec3(0.0f), horizon = vec3(0.0f), moment = vec3(0.0f), horizonMoment = vec3(0.0f);
+    vec3 sum = vec3(0.0f), moment = vec3(0.0f), horizonMoment = vec3(0.0f);
+    float horizon = 0.0f;
     for (int y = 0; y < 6 * uTableSize; ++y) {
         ivec2 row = tableRow(y);
         for (int x0 = 0; x0 < uTableSize; x0 += TEXEL_RUN) {
@@ -37,16 +38,15 @@ void main() {
             if (NoL <= 0.0f) continue;
             vec3 radiance = tableRadiance(row.x, row.y + x) * (NoL * texel.w);
             float horizonWeight = pow5(1.0f - NoL);
-            vec3 weighted = luminance(radiance) * texel.xyz;
+            float lum = luminance(radiance);
             sum += radiance;
-            horizon += radiance * horizonWeight;
-            moment += weighted;
-            horizonMoment += weighted * horizonWeight;
+            horizon += lum * horizonWeight;
+            moment += lum * texel.xyz;
+            horizonMoment += (lum * horizonWeight) * texel.xyz;
           }
         }
     }
     outIrradiance = vec4(sum * INV_PI, 1.0f);
-    outHorizonIrradiance = vec4(horizon * INV_PI, 1.0f);
-    outIrradianceMoment = vec4(moment * INV_PI, 1.0f);
+    outIrradianceMoment = vec4(moment * INV_PI, horizon * INV_PI);
     outHorizonMoment = vec4(horizonMoment * INV_PI, 1.0f);
 }

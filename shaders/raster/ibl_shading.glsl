@@ -23,9 +23,8 @@
 
 uniform samplerCube uPrefiltered;
 uniform samplerCube uIrradiance;  // E(n) / pi
-// The moments of Burley's lobe, per pi (irradiance.frag): E_F(n) (rgb), M0(n), M_F(n) (world
-// vectors of the luminance).
-uniform samplerCube uHorizonIrradiance;
+// The moments of Burley's lobe, per pi, of the luminance (irradiance.frag): (M0(n) world
+// vector, E_F(n)) and (M_F(n) world vector, 1).
 uniform samplerCube uIrradianceMoment;
 uniform samplerCube uHorizonMoment;
 uniform sampler2D uEquirect;      // the source map at full resolution, with mips
@@ -74,8 +73,8 @@ vec3 diffuseIrradiance(vec3 n) { return textureLod(uIrradiance, envDirection(n),
 // The baked moments at a normal [6], in colour: E0, E_F and the dot products of M0 and M_F with
 // the view (moment, horizonMoment) and of M0 with the normal (normalMoment). The maps hold
 // luminance vectors; each colour takes its share of E0 (of E_F), exact for an environment of
-// one colour. |d.M| <= E for any unit d (the same luminance in both), so the shares stay
-// within [-1, 1] times E.
+// one colour (E_F in colour measured no better: irradiance.frag). |d.M| <= E for any unit d
+// (the same luminance in both), so the shares stay within [-1, 1] times E.
 struct DiffuseMoments {
     vec3 irradiance, horizon, moment, horizonMoment, normalMoment;
 };
@@ -83,14 +82,13 @@ DiffuseMoments readDiffuseMoments(vec3 N, vec3 V) {
     vec3 n = envDirection(N), v = envDirection(V);
     DiffuseMoments m;
     m.irradiance = textureLod(uIrradiance, n, 0.0f).rgb;
-    m.horizon = textureLod(uHorizonIrradiance, n, 0.0f).rgb;
-    vec3 m0 = textureLod(uIrradianceMoment, n, 0.0f).xyz;
+    vec4 m0 = textureLod(uIrradianceMoment, n, 0.0f);
     vec3 mF = textureLod(uHorizonMoment, n, 0.0f).xyz;
-    vec3 e0Share = m.irradiance / max(luminance(m.irradiance), 1e-8f);
-    vec3 eFShare = m.horizon / max(luminance(m.horizon), 1e-8f);
-    m.moment = e0Share * dot(v, m0);
-    m.normalMoment = e0Share * dot(n, m0);
-    m.horizonMoment = eFShare * dot(v, mF);
+    vec3 share = m.irradiance / max(luminance(m.irradiance), 1e-8f);
+    m.horizon = share * m0.w;
+    m.moment = share * dot(v, m0.xyz);
+    m.normalMoment = share * dot(n, m0.xyz);
+    m.horizonMoment = share * dot(v, mF);
     return m;
 }
 
@@ -315,7 +313,7 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     vec4 dfgDiffuse = texture(uDfgLut, lutCoord(NoV, p.perceptualRoughness));
     // The near-diffuse lobes under a clearcoat: Burley/HK diffuse, sheen and multiple scattering.
     // Metals have no diffuse lobe: PBR_NO_DIFFUSE (pbr.frag) makes this test a constant and
-    // drops the four moment reads.
+    // drops the three moment reads.
     vec3 broad = vec3(0.0f);
     if (maxComponent(p.diffuseColor) > 0.0f) {
         DiffuseMoments moments = readDiffuseMoments(N, V);

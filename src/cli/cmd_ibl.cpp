@@ -47,11 +47,11 @@ const char* const kHelp =
     "               (OpenGL order +X -X +Y -Y +Z -Z, texel row 0 = image top, the OpenGL\n"
     "               cube-map orientation).\n"
     "  irradiance_<F>.exr  the irradiance cube the renderer uses, E(n) / pi, 16 x 16 faces.\n"
-    "  horizon_irradiance_<F>.exr, irradiance_moment_<F>.exr, horizon_moment_<F>.exr  the\n"
-    "               moments that give Burley's diffuse lobe (shared/diffuse_moments.glsl), per\n"
-    "               pi, the irradiance's faces: E_F(n) = int L NoL (1 - NoL)^5 (RGB), and the\n"
-    "               world vectors (x, y, z in RGB) M0(n) = int lum(L) NoL l and M_F(n) =\n"
-    "               int lum(L) NoL (1 - NoL)^5 l of the radiance's Rec.709 luminance.\n"
+    "  irradiance_moment_<F>.exr, horizon_moment_<F>.exr  the moments that give Burley's\n"
+    "               diffuse lobe (shared/diffuse_moments.glsl), per pi, of the radiance's\n"
+    "               Rec.709 luminance lum(L), the irradiance's faces: RGB = the world vectors\n"
+    "               (x, y, z) M0(n) = int lum(L) NoL l and M_F(n) = int lum(L) NoL (1 - NoL)^5 l;\n"
+    "               irradiance_moment's A = E_F(n) = int lum(L) NoL (1 - NoL)^5, horizon's A = 1.\n"
     "  sh.json      9 RGB SH coefficients (bands 0-2, Ramamoorthi & Hanrahan 2001) of E(n) / pi\n"
     "               in world space (+Y up), plus the sizes above.\n"
     "All EXR files are linear float RGBA.";
@@ -115,9 +115,8 @@ void run(const std::string& envName, const std::string& outDir, const std::strin
     for (int face = 0; face < 6; ++face)
         saveExr(ibl::readCubeFace(maps.irradiance.id(), face, 0),
                 dir / (std::string("irradiance_") + kFaceNames[face] + ".exr"));
-    const char* const momentNames[3] = {"horizon_irradiance_", "irradiance_moment_",
-                                        "horizon_moment_"};
-    for (int k = 0; k < 3; ++k)
+    const char* const momentNames[2] = {"irradiance_moment_", "horizon_moment_"};
+    for (int k = 0; k < 2; ++k)
         for (int face = 0; face < 6; ++face)
             saveExr(ibl::readCubeFace(maps.diffuseMoments[k].id(), face, 0),
                     dir / (std::string(momentNames[k]) + kFaceNames[face] + ".exr"));
@@ -144,7 +143,7 @@ void run(const std::string& envName, const std::string& outDir, const std::strin
     std::printf(
         "pbrview ibl: %s (%dx%d) -> %s: dfg.exr diffuse.exr clearcoat.exr coat_attenuation.exr "
         "energy.exr, "
-        "%d x 6 specular faces, 6 irradiance faces, 3 x 6 diffuse moment faces, sh.json\n",
+        "%d x 6 specular faces, 6 irradiance faces, 2 x 6 diffuse moment faces, sh.json\n",
         envName.c_str(), equirect.width, equirect.height, outDir.c_str(), maps.prefilterLevels);
 }
 

@@ -375,8 +375,7 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     irradiance_.use();
     useTexelTable(irradiance_, irradianceTable);
     drawFaceAtlas(fbo.id(),
-                  {maps.irradiance.id(), maps.diffuseMoments[0].id(), maps.diffuseMoments[1].id(),
-                   maps.diffuseMoments[2].id()},
+                  {maps.irradiance.id(), maps.diffuseMoments[0].id(), maps.diffuseMoments[1].id()},
                   0, settings.irradianceSize, irradiance_);
     times.irradiance = clock.lap();
 

@@ -56,9 +56,9 @@ struct EnvironmentMaps {
     gl::Texture prefiltered;  // RGBA16F cube, prefilterLevels mips
     gl::Texture irradiance;   // RGBA16F cube, E(n) / pi
     // RGBA16F cubes of irradianceSize, baked in the irradiance's sum (irradiance.frag): the
-    // moments that give Burley's diffuse lobe exactly (shared/diffuse_moments.glsl), per pi:
-    // [0] E_F (rgb), [1] M0 and [2] M_F (world vectors of the luminance).
-    gl::Texture diffuseMoments[3];
+    // moments that give Burley's diffuse lobe exactly (shared/diffuse_moments.glsl), per pi, of
+    // the luminance: [0] = (M0 world vector, E_F), [1] = (M_F world vector, 1).
+    gl::Texture diffuseMoments[2];
     int cubeSize = 0, prefilterSize = 0, prefilterLevels = 0, irradianceSize = 0;
 };
 

@@ -26,7 +26,7 @@ constexpr uint32_t kFormatVersion = 2;
 constexpr char kMagic[8] = {'P', 'B', 'R', 'V', 'I', 'B', 'L', '\n'};
 
 // The fixed-size header; the payload follows: the equirect's mips 1.. (RGBA32F; mip 0 is the
-// caller's image), the prefiltered mips, the irradiance and its three diffuse moment cubes
+// caller's image), the prefiltered mips, the irradiance and its two diffuse moment cubes
 // (RGBA16F, six faces per level), each
 // level tightly packed as glGetTextureImage returns it. The bake's source cube (two thirds of
 // the bytes) is left out: nothing samples it after the bake, and every byte read costs llvmpipe

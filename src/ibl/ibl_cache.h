@@ -26,10 +26,10 @@ namespace pbr::ibl {
 struct IblCacheConfig {
     std::filesystem::path dir;  // empty: caching is off
     int maxEntries = 8;
-    // With the default IblSettings a 512 x 256 map's entry is 1,796,608 bytes (~1.80 MB: its
+    // With the default IblSettings a 512 x 256 map's entry is 1,784,320 bytes (~1.78 MB: its
     // RGBA32F mips 1.. 0.70 MB, the 128^2..4^2 prefiltered chain 1.05 MB, the irradiance and its
-    // three diffuse moment cubes 12 KB each), a 1k x 512 one 3,893,760 bytes (~3.89 MB, its
-    // mips 2.8 MB); the earlier 1,759,744 and 3,856,896 plus 3 x 12,288.
+    // two diffuse moment cubes 12 KB each), a 1k x 512 one 3,881,472 bytes (~3.88 MB, its
+    // mips 2.8 MB; the 3,856,896 measured before the moments plus 2 x 12,288).
     std::uintmax_t maxBytes = std::uintmax_t{128} << 20;
     bool enabled() const { return !dir.empty(); }
 };

@@ -108,10 +108,9 @@ enum Unit : GLuint {
     kPrefiltered,
     kIrradiance,
     kEquirect,
-    kDiffuseMoments  // three units, EnvironmentMaps::diffuseMoments
+    kDiffuseMoments  // two units, EnvironmentMaps::diffuseMoments
 };
-const char* const kDiffuseMomentUniforms[3] = {"uHorizonIrradiance", "uIrradianceMoment",
-                                               "uHorizonMoment"};
+const char* const kDiffuseMomentUniforms[2] = {"uIrradianceMoment", "uHorizonMoment"};
 
 // The roughness level the "blur" background shows.
 constexpr float kBlurRoughness = 0.5f;
@@ -167,7 +166,7 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p) const 
     program.set("uPrefiltered", static_cast<int>(kPrefiltered));
     program.set("uIrradiance", static_cast<int>(kIrradiance));
     program.set("uEquirect", static_cast<int>(kEquirect));
-    for (int i = 0; i < 3; ++i)
+    for (int i = 0; i < 2; ++i)
         program.set(kDiffuseMomentUniforms[i], static_cast<int>(kDiffuseMoments) + i);
     checkBsdfParamsUploaded(program);
     return shadingVariants_.emplace(key, std::move(program)).first->second;
@@ -269,7 +268,7 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     glBindTextureUnit(kPrefiltered, environment_.prefiltered.id());
     glBindTextureUnit(kIrradiance, environment_.irradiance.id());
     glBindTextureUnit(kEquirect, environment_.equirect.id());
-    for (GLuint i = 0; i < 3; ++i)
+    for (GLuint i = 0; i < 2; ++i)
         glBindTextureUnit(kDiffuseMoments + i, environment_.diffuseMoments[i].id());
     glBindVertexArray(meshVao_.id());
     glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);

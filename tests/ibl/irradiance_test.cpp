@@ -72,10 +72,11 @@ TEST(Irradiance, GpuCubeMatchesBruteForce) {
     }
 }
 
-// The diffuse moments per pi over the equirect's texels (irradiance.frag): E_F (rgb) and the
-// luminance vectors M0, M_F.
+// The diffuse moments per pi over the equirect's texels, of the luminance (irradiance.frag): the
+// vectors M0, M_F and the horizon-weighted irradiance E_F.
 struct Moments {
-    glm::dvec3 horizon{0.0}, moment{0.0}, horizonMoment{0.0};
+    glm::dvec3 moment{0.0}, horizonMoment{0.0};
+    double horizon = 0.0;
 };
 Moments bruteForceMoments(const Image& env, glm::vec3 n) {
     Moments m;
@@ -91,12 +92,17 @@ Moments bruteForceMoments(const Image& env, glm::vec3 n) {
             glm::dvec3 radiance = glm::dvec3(glm::vec3(env.at(x, y))) * (c * dOmega / M_PI);
             double fl = std::pow(1.0 - c, 5.0);
             double lum = glm::dot(radiance, glm::dvec3(0.2126, 0.7152, 0.0722));
-            m.horizon += radiance * fl;
+            m.horizon += lum * fl;
             m.moment += lum * glm::dvec3(d);
             m.horizonMoment += lum * fl * glm::dvec3(d);
         }
     }
     return m;
+}
+
+glm::vec4 faceCentre4(const Image& face) {
+    int h = face.width / 2;
+    return 0.25f * (face.at(h - 1, h - 1) + face.at(h, h - 1) + face.at(h - 1, h) + face.at(h, h));
 }
 
 // The moment cubes against the brute force, relative to the irradiance's luminance at the same
@@ -107,30 +113,35 @@ TEST(Irradiance, DiffuseMomentsMatchBruteForce) {
         auto context = gl::createHeadlessContext(gl::Backend::OSMesa);
         ibl::IblBaker baker;
         ibl::EnvironmentMaps maps = baker.bake(env);
-        float worst[3] = {0.0f, 0.0f, 0.0f};
+        float worstHorizon = 0.0f, worstMoment = 0.0f, worstHorizonMoment = 0.0f;
         for (int face = 0; face < 6; ++face) {
             glm::vec3 e0 = bruteForceIrradiance(env, kFaceNormals[face]);
             float scale = std::max(shading::luminance(e0), 1e-6f);
             Moments ref = bruteForceMoments(env, kFaceNormals[face]);
-            glm::vec3 refs[3] = {glm::vec3(ref.horizon), glm::vec3(ref.moment),
-                                 glm::vec3(ref.horizonMoment)};
-            for (int k = 0; k < 3; ++k) {
-                glm::vec3 gpu = faceCentre(ibl::readCubeFace(maps.diffuseMoments[k].id(), face, 0));
-                float e = glm::length(gpu - refs[k]) / scale;
-                std::printf("%s face %d moment %d gpu %.4f %.4f %.4f ref %.4f %.4f %.4f err %.4f\n",
-                            name, face, k, double(gpu.x), double(gpu.y), double(gpu.z),
-                            double(refs[k].x), double(refs[k].y), double(refs[k].z), double(e));
-                worst[k] = std::max(worst[k], e);
-            }
+            glm::vec4 m0 = faceCentre4(ibl::readCubeFace(maps.diffuseMoments[0].id(), face, 0));
+            glm::vec4 mF = faceCentre4(ibl::readCubeFace(maps.diffuseMoments[1].id(), face, 0));
+            float eHorizon = std::abs(m0.w - static_cast<float>(ref.horizon)) / scale;
+            float eMoment = glm::length(glm::vec3(m0) - glm::vec3(ref.moment)) / scale;
+            float eHorizonMoment =
+                glm::length(glm::vec3(mF) - glm::vec3(ref.horizonMoment)) / scale;
+            std::printf(
+                "%s face %d E_F %.4f ref %.4f err %.4f | M0 %.4f %.4f %.4f ref %.4f %.4f "
+                "%.4f err %.4f | M_F err %.4f\n",
+                name, face, double(m0.w), ref.horizon, double(eHorizon), double(m0.x), double(m0.y),
+                double(m0.z), ref.moment.x, ref.moment.y, ref.moment.z, double(eMoment),
+                double(eHorizonMoment));
+            worstHorizon = std::max(worstHorizon, eHorizon);
+            worstMoment = std::max(worstMoment, eMoment);
+            worstHorizonMoment = std::max(worstHorizonMoment, eHorizonMoment);
         }
-        // Measured worst (per E0's luminance, studio; outdoor 0.005/0.008/0.002): E_F 0.120,
+        // Measured worst (per E0's luminance, studio; outdoor 0.002/0.008/0.002): E_F 0.067,
         // M0 0.039, M_F 0.067, at the faces whose horizon studio's small lights sit near: the
         // 32^2 source mip moves a light by up to 1.8 degrees, and (1 - NoL)^5 weighs the
         // horizon most. A missing map or a vector in the wrong frame is off by about the moment
         // itself (E_F 0.1-0.3 of E0 on those faces, M0 0.5-1.2, M_F 0.05-0.3).
-        EXPECT_LT(worst[0], 0.15f) << name;
-        EXPECT_LT(worst[1], 0.05f) << name;
-        EXPECT_LT(worst[2], 0.08f) << name;
+        EXPECT_LT(worstHorizon, 0.08f) << name;
+        EXPECT_LT(worstMoment, 0.05f) << name;
+        EXPECT_LT(worstHorizonMoment, 0.08f) << name;
     }
 }
 

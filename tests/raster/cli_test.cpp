@@ -126,10 +126,10 @@ TEST_F(RenderCli, BadInputExitsTwoWithoutOutput) {
 
 TEST_F(RenderCli, IblExportsTheDocumentedFiles) {
     ASSERT_EQ(0, run("ibl --env furnace --out " + path("ibl"))) << lastError_;
-    for (const char* name : {"dfg.exr", "diffuse.exr", "clearcoat.exr", "coat_attenuation.exr",
-                             "energy.exr", "specular_m0_px.exr", "specular_m5_nz.exr",
-                             "irradiance_py.exr", "horizon_irradiance_px.exr",
-                             "irradiance_moment_ny.exr", "horizon_moment_pz.exr", "sh.json"})
+    for (const char* name :
+         {"dfg.exr", "diffuse.exr", "clearcoat.exr", "coat_attenuation.exr", "energy.exr",
+          "specular_m0_px.exr", "specular_m5_nz.exr", "irradiance_py.exr",
+          "irradiance_moment_ny.exr", "horizon_moment_pz.exr", "sh.json"})
         EXPECT_TRUE(fs::exists(dir_ / "ibl" / name)) << name;
     // Orientation: x = NoV, y = roughness from the top. At roughness ~0 (top row) and NoV ~1
     // (right) a mirror reflects F0: scale ~1, bias ~0; at the top-left grazing corner the bias
