@@ -72,8 +72,8 @@ vec3 diffuseIrradiance(vec3 n) { return textureLod(uIrradiance, envDirection(n),
 
 // The baked moments at a normal [6], in colour: E0, E_F and the dot products of M0 and M_F with
 // the view (moment, horizonMoment) and of M0 with the normal (normalMoment). The maps hold
-// luminance vectors; each colour takes its share of E0 (of E_F), exact for an environment of
-// one colour (E_F in colour measured no better: irradiance.frag). |d.M| <= E for any unit d
+// luminance; each colour takes its share of E0's luminance, exact for an environment of one
+// colour (E_F in colour measured no better: irradiance.frag). |d.M| <= E for any unit d
 // (the same luminance in both), so the shares stay within [-1, 1] times E.
 struct DiffuseMoments {
     vec3 irradiance, horizon, moment, horizonMoment, normalMoment;
