@@ -17,6 +17,7 @@ inline vec2 msTableTexel(int ix, int iy);
 #include "shared/bsdf.glsl"
 #include "shared/color.glsl"
 #include "shared/equirect.glsl"
+#include "shared/sphere.glsl"
 #include "shared/tonemap.glsl"
 
 inline vec2 msTableTexel(int ix, int iy) {

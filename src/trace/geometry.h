@@ -34,9 +34,9 @@ struct SurfaceFrame {
     glm::vec3 tangent;          // +x of the BSDF frame (anisotropy axis), orthogonal to normal
 };
 
-// Radius-1 sphere at the origin (ARCHITECTURE.md). Tangent convention: the direction of
-// increasing azimuth of equirect.glsl, phi = atan2(x, -z), i.e. dP/dphi ~ (-P.z, 0, P.x): the
-// glTF UV sphere's u runs along that azimuth, so its tangents (along increasing u) agree.
+// Radius-1 sphere at the origin (ARCHITECTURE.md), through the shared shaders/shared/sphere.glsl
+// (hit and frame; tangent along increasing equirect azimuth, dP/dphi ~ (-P.z, 0, P.x)), which
+// the rasterizer's sphere impostor evaluates too.
 struct SphereGeometry {
     // The tracer traces its camera rays one by one: the analytic test is cheaper than gathering
     // rays into packets.
