@@ -203,7 +203,10 @@ void App::pollLoads(bool block) {
         else
             model = modelJob_.poll();
         if (model) {
-            renderer_->setModel(model->mesh);
+            if (isAnalyticSphere(model->name))
+                renderer_->setSphere();
+            else
+                renderer_->setModel(model->mesh);
             traceGeometry_ = model->traceGeometry;
             bounds_ = boundingSphere(model->mesh);
             modelName_ = model->name;

@@ -19,10 +19,11 @@ std::future<LoadedModel> loadModelAsync(const std::string& nameOrPath) {
         LoadedModel loaded;
         loaded.name = nameOrPath;
         loaded.mesh = loadModel(nameOrPath);
-        // The canonical sphere is traced exactly (as ProgressiveTracer::reset(Scene) does); the
-        // rasterizer draws the UV-sphere mesh of the same radius.
-        loaded.traceGeometry = nameOrPath == "sphere" ? trace::TraceGeometry::makeSphere()
-                                                      : trace::TraceGeometry::makeMesh(loaded.mesh);
+        // The built-in sphere is traced exactly (as ProgressiveTracer::reset(Scene) does) and
+        // ray-cast by the rasterizer (Renderer::setSphere); its mesh only gives the bounds.
+        loaded.traceGeometry = isAnalyticSphere(nameOrPath)
+                                   ? trace::TraceGeometry::makeSphere()
+                                   : trace::TraceGeometry::makeMesh(loaded.mesh);
         return loaded;
     });
 }

@@ -9,11 +9,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "cli/bench.h"
 #include "core/error.h"
+#include "core/lap_clock.h"
+#include "core/paths.h"
 #include "core/scene.h"
 #include "ibl/environment_maps.h"
 #include "ibl/ibl_cache.h"
@@ -179,7 +182,6 @@ void run(const BenchOptions& o) {
     double firstMedian = o.stagesOnly ? 0.0 : coldStartMs(o, first, kNoCaches);
 
     Scene scene = defaultScene();
-    Mesh mesh = loadModel(scene.model);
     // The issue times the precompute on a 1k x 512 map; the shipped maps are 512 x 256, so the
     // studio map is enlarged 2x by pixel replication (same content, the size that is timed).
     Image shipped = loadEnvironment(scene.environment);
@@ -230,7 +232,6 @@ void run(const BenchOptions& o) {
         glFinish();
         bake.push_back(msSince(start));
     }
-    renderer.setModel(mesh);
     // The GUI's frame: a 1280x720 multisampled half-float target (4x, as render() uses).
     const int width = 1280, height = 720;
     gl::Renderbuffer color = gl::createRenderbuffer(), depth = gl::createRenderbuffer();
@@ -243,15 +244,39 @@ void run(const BenchOptions& o) {
     gl::checkFramebuffer("the benchmark target");
     scene.view.width = width;
     scene.view.height = height;
-    renderer.draw(scene, width, height);  // warm-up: shader variants, texture residency
+    // Three models, one renderer each, their frames interleaved so that a change of the
+    // machine's load falls on all three alike: the default scene's sphere (ray-cast), its glTF
+    // UV sphere loaded by path (the mesh path, as the sphere was drawn before the impostor) and
+    // the shader ball (the mesh path), at the same camera. Wall and process CPU (all threads:
+    // llvmpipe's) milliseconds of each frame.
+    const std::string models[] = {scene.model, (assetsDir() / "models" / "sphere.gltf").string(),
+                                  "shaderball"};
+    constexpr int kModels = 3;
+    std::unique_ptr<raster::Renderer> more[kModels - 1];
+    raster::Renderer* renderers[kModels] = {&renderer};
+    std::vector<double> frames[kModels], framesCpu[kModels];
+    for (int m = 0; m < kModels; ++m) {
+        if (m > 0) {
+            more[m - 1] = std::make_unique<raster::Renderer>();
+            renderers[m] = more[m - 1].get();
+            renderers[m]->setIblCache(ibl::iblCacheOff());
+            renderers[m]->setEnvironment(env);
+        }
+        renderers[m]->loadModel(models[m]);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());  // the bake binds its own
+        renderers[m]->draw(scene, width, height);     // warm-up: shader variants, texture residency
+    }
     glFinish();
-    std::vector<double> frames;
     for (int i = 0; i < o.frames; ++i) {
         scene.camera.azimuthDeg = static_cast<float>(i) * 3.0f;  // as an orbiting user would
-        start = Clock::now();
-        renderer.draw(scene, width, height);
-        glFinish();
-        frames.push_back(msSince(start));
+        for (int m = 0; m < kModels; ++m) {
+            LapClock clock;
+            renderers[m]->draw(scene, width, height);
+            glFinish();
+            LapTime t = clock.lap();
+            frames[m].push_back(t.wallMs);
+            framesCpu[m].push_back(t.cpuMs);
+        }
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
@@ -272,8 +297,12 @@ void run(const BenchOptions& o) {
         "| Renderer construction (LUT upload; shading programs are built on first draw) | %.0f ms "
         "| - | 1 |\n",
         constructMs);
-    std::printf("| frame: draw() at %dx%d, 4x MSAA, sphere | %.1f ms | <= 33 ms | %d |\n", width,
-                height, median(frames), o.frames);
+    const char* const rowNames[kModels] = {
+        "sphere (ray-cast)", "the sphere's UV mesh (sphere.gltf by path)", "shaderball (mesh)"};
+    for (int m = 0; m < kModels; ++m)
+        std::printf("| frame: draw() at %dx%d, 4x MSAA, %s | %.1f ms (CPU %.1f ms) | %s | %d |\n",
+                    width, height, rowNames[m], median(frames[m]), median(framesCpu[m]),
+                    m == 0 ? "<= 33 ms" : "-", o.frames);
 
     std::printf("\ncold start (caches warm), one run with --stage-times:%s\n", coldStages.c_str());
     printStages(stages, env, contextMs, bakerMs, firstBakeMs, gpuLutMs);

@@ -341,6 +341,10 @@ fs::path resolveModel(const std::string& nameOrPath) {
 
 }  // namespace
 
+bool isAnalyticSphere(const std::string& nameOrPath) {
+    return nameOrPath == "sphere";
+}
+
 Mesh loadModel(const std::string& nameOrPath) {
     const fs::path path = resolveModel(nameOrPath);
     std::string where = "'";

@@ -25,6 +25,10 @@ struct Mesh {
 // files.
 Mesh loadModel(const std::string& nameOrPath);
 
+// True for the built-in "sphere": both renderers draw it as the exact unit sphere at the origin
+// (shaders/shared/sphere.glsl); its glTF UV sphere, loaded by file path, is a mesh like any other.
+bool isAnalyticSphere(const std::string& nameOrPath);
+
 // Axis-aligned bounds, for framing the camera.
 void meshBounds(const Mesh& mesh, glm::vec3& lo, glm::vec3& hi);
 

@@ -12,6 +12,7 @@
 #include "ibl/ms_texture.h"
 #include "image/environment.h"
 #include "raster/closed_mesh.h"
+#include "raster/sphere_impostor.h"
 
 namespace pbr::raster {
 
@@ -94,7 +95,7 @@ void checkBsdfParamsUploaded(const gl::Program& program) {
         std::string field = uniform.substr(prefix.size());
         if (std::find(std::begin(kBsdfParamFields), std::end(kBsdfParamFields), field) ==
             std::end(kBsdfParamFields))
-            throw Error("raster/pbr.frag reads BsdfParams." + field +
+            throw Error("raster/surface_shading.glsl reads BsdfParams." + field +
                             ", which Renderer does not upload (src/raster/renderer.cpp)",
                         1);
     }
@@ -129,10 +130,11 @@ const gl::Program& Renderer::backgroundProgram(BackgroundKind kind) const {
     return backgroundVariants_.emplace(mode, std::move(program)).first->second;
 }
 
-const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p) const {
-    // A lobe whose weight is exactly 0 is compiled out (pbr.frag sets it to that same 0, so the
-    // image does not change): llvmpipe runs both sides of a branch for a SIMD batch, and the
-    // unused transmission, clearcoat, sheen and subsurface code was a third of the shading.
+const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p, bool sphere) const {
+    // A lobe whose weight is exactly 0 is compiled out (surface_shading.glsl sets it to that
+    // same 0, so the image does not change): llvmpipe runs both sides of a branch for a SIMD
+    // batch, and the unused transmission, clearcoat, sheen and subsurface code was a third of
+    // the shading.
     const bool lambert = p.model == shading::MATERIAL_MODEL_LAMBERT;
     std::vector<std::string> defines;
     if (lambert) defines.push_back("PBR_LAMBERT");
@@ -141,14 +143,18 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p) const 
     if (!lambert && p.sheenColor == glm::vec3(0.0f)) defines.push_back("PBR_NO_SHEEN");
     if (!lambert && p.subsurface == 0.0f) defines.push_back("PBR_NO_SUBSURFACE");
     if (!lambert && !p.energyCompensation) defines.push_back("PBR_NO_ENERGY_COMPENSATION");
-    std::string key;
+    std::string key = sphere ? "sphere " : "mesh ";
     for (const std::string& define : defines) key += define + " ";
     auto it = shadingVariants_.find(key);
     if (it != shadingVariants_.end()) return it->second;
     // Compiled on first use and kept: llvmpipe takes about a second per program, so a material
     // edit pays it once per combination of used lobes, never per slider step.
-    gl::Program program(
-        {{GL_VERTEX_SHADER, "raster/mesh.vert"}, {GL_FRAGMENT_SHADER, "raster/pbr.frag"}}, defines);
+    gl::Program program = sphere ? gl::Program({{GL_VERTEX_SHADER, "raster/sphere.vert"},
+                                                {GL_FRAGMENT_SHADER, "raster/sphere.frag"}},
+                                               defines)
+                                 : gl::Program({{GL_VERTEX_SHADER, "raster/mesh.vert"},
+                                                {GL_FRAGMENT_SHADER, "raster/pbr.frag"}},
+                                               defines);
     program.use();
     program.set("uMsTable", static_cast<int>(kMsTable));
     program.set("uDfgLut", static_cast<int>(kDfg));
@@ -169,8 +175,27 @@ void Renderer::setEnvironment(const Image& equirect, const ibl::IblSettings& set
     hasEnvironment_ = true;
 }
 
+void Renderer::setSphere() {
+    sphere_ = true;
+    for (gl::Buffer* buffer : {&positions_, &normals_, &uvs_, &tangents_, &indices_})
+        buffer->reset();
+    meshVao_.reset();
+    indexCount_ = 0;
+    boundsCenter_ = glm::vec3(0.0f);
+    boundsRadius_ = 1.0f;
+    closed_ = true;
+}
+
+void Renderer::loadModel(const std::string& nameOrPath) {
+    if (isAnalyticSphere(nameOrPath))
+        setSphere();
+    else
+        setModel(pbr::loadModel(nameOrPath));
+}
+
 void Renderer::setModel(const Mesh& mesh) {
     if (mesh.indices.empty() || mesh.positions.empty()) throw Error("model has no triangles");
+    sphere_ = false;
     positions_ = uploadBuffer(mesh.positions);
     normals_ = uploadBuffer(mesh.normals);
     std::vector<glm::vec2> uvs = mesh.uvs;
@@ -230,19 +255,9 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    // Back faces of a closed mesh are hidden from an eye outside it; with the bounding sphere
-    // wholly in front of the near plane (zNear not clamped) no clipping opens the mesh. On the
-    // default sphere the culled back faces were 57% of the frame's CPU time.
-    if (closed_ && nearestDistance >= zNear) {
-        glEnable(GL_CULL_FACE);
-        glFrontFace(GL_CCW);
-        glCullFace(GL_BACK);
-    } else {
-        glDisable(GL_CULL_FACE);
-    }
     const shading::BsdfParams params =
         shading::makeBsdfParams(scene.material, scene.energyCompensation);
-    const gl::Program& shading = shadingProgram(params);
+    const gl::Program& shading = shadingProgram(params, sphere_);
     shading.use();
     shading.set("uViewProjection", viewProjection);
     shading.set("uEye", frame.eye);
@@ -256,9 +271,15 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     glBindTextureUnit(kPrefiltered, environment_.prefiltered.id());
     glBindTextureUnit(kIrradiance, environment_.irradiance.id());
     glBindTextureUnit(kEquirect, environment_.equirect.id());
-    glBindVertexArray(meshVao_.id());
-    glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
-    glDisable(GL_CULL_FACE);
+    if (sphere_) {
+        drawSphere(shading, frame, viewProjection, width, height);
+    } else {
+        // Back faces of a closed mesh are hidden from an eye outside it; with the bounding
+        // sphere wholly in front of the near plane (zNear not clamped) no clipping opens the
+        // mesh. On the default sphere's mesh the culled back faces were 57% of the frame's CPU
+        // time.
+        drawMesh(closed_ && nearestDistance >= zNear);
+    }
 
     // Background, alpha 0, behind the model: depth range [1, 1] puts it on the far plane, where
     // LEQUAL passes only the samples the model left at the cleared depth 1.
@@ -285,6 +306,44 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     glBindVertexArray(0);
 }
 
+void Renderer::drawMesh(bool cullBackFaces) const {
+    if (cullBackFaces) {
+        glEnable(GL_CULL_FACE);
+        glFrontFace(GL_CCW);
+        glCullFace(GL_BACK);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+    glBindVertexArray(meshVao_.id());
+    glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_CULL_FACE);
+}
+
+void Renderer::drawSphere(const gl::Program& shading, const CameraFrame& frame,
+                          const glm::mat4& viewProjection, int width, int height) const {
+    const SphereImpostor impostor = sphereImpostor(frame, viewProjection, width, height);
+    glUniform4fv(shading.location("uHullCorners"), 4, &impostor.hullCorners[0].x);
+    shading.set("uRayBase", impostor.rayBase);
+    shading.set("uRayDx", impostor.rayDx);
+    shading.set("uRayDy", impostor.rayDy);
+    shading.set("uQuadMissDiscriminant", impostor.quadMissDiscriminant);
+    // The bound framebuffer's own sample positions (the GUI's window or render()'s target), so
+    // that each sample's coverage is the ray through it; one sample at the centre without MSAA.
+    constexpr int kMaxSamples = 32;  // sphere.frag: the bits of gl_SampleMask[0]
+    GLint samples = 0;
+    glGetIntegerv(GL_SAMPLES, &samples);
+    samples = std::clamp(samples, 1, kMaxSamples);
+    float positions[2 * kMaxSamples] = {0.5f, 0.5f};
+    if (samples > 1)
+        for (int i = 0; i < samples; ++i)
+            glGetMultisamplefv(GL_SAMPLE_POSITION, static_cast<GLuint>(i), &positions[2 * i]);
+    shading.set("uSampleCount", samples);
+    glUniform2fv(shading.location("uSamplePositions"), samples, positions);
+    glDisable(GL_CULL_FACE);
+    glBindVertexArray(emptyVao_.id());
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+}
+
 Image Renderer::render(const Scene& scene, const RenderSettings& settings) {
     const int outWidth = scene.view.width, outHeight = scene.view.height;
     if (outWidth < 1 || outHeight < 1 || outWidth > kMaxImageSide || outHeight > kMaxImageSide)
@@ -301,12 +360,15 @@ Image Renderer::render(const Scene& scene, const RenderSettings& settings) {
         target_->width = width;
         target_->height = height;
         target_->samples = samples;
+        // One sample is storage of 0 samples: Mesa rounds a count of 1 up to the next one it
+        // supports (4 on llvmpipe), as the GUI's display pass also avoids.
+        const int storageSamples = samples > 1 ? samples : 0;
         target_->color = gl::createRenderbuffer();
-        glNamedRenderbufferStorageMultisample(target_->color.id(), samples, GL_RGBA32F, width,
-                                              height);
-        target_->depth = gl::createRenderbuffer();
-        glNamedRenderbufferStorageMultisample(target_->depth.id(), samples, GL_DEPTH_COMPONENT24,
+        glNamedRenderbufferStorageMultisample(target_->color.id(), storageSamples, GL_RGBA32F,
                                               width, height);
+        target_->depth = gl::createRenderbuffer();
+        glNamedRenderbufferStorageMultisample(target_->depth.id(), storageSamples,
+                                              GL_DEPTH_COMPONENT24, width, height);
         target_->msaa = gl::createFramebuffer();
         glNamedFramebufferRenderbuffer(target_->msaa.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                        target_->color.id());
@@ -359,8 +421,11 @@ Image renderRaster(const Scene& scene, gl::Backend backend, const RenderSettings
     // The inputs load on a second thread while this one creates the context (llvmpipe's
     // libraries take as long to load as the files); a bad file is refused before any GL work
     // is done with it, and before anything is written.
+    // The built-in sphere is ray-cast: it loads no mesh.
     std::future<std::pair<Mesh, Image>> inputs = std::async(std::launch::async, [&scene] {
-        return std::pair<Mesh, Image>(loadModel(scene.model), loadEnvironment(scene.environment));
+        return std::pair<Mesh, Image>(
+            isAnalyticSphere(scene.model) ? Mesh{} : loadModel(scene.model),
+            loadEnvironment(scene.environment));
     });
     std::unique_ptr<gl::Context> context = gl::createHeadlessContext(backend);
     stage("context", false);
@@ -371,7 +436,10 @@ Image renderRaster(const Scene& scene, gl::Backend backend, const RenderSettings
     stage("renderer", true);
     renderer.setEnvironment(environment);
     stage("ibl", true);
-    renderer.setModel(mesh);
+    if (isAnalyticSphere(scene.model))
+        renderer.setSphere();
+    else
+        renderer.setModel(mesh);
     Image image = renderer.render(scene, settings);
     stage("frame", false);
     return image;

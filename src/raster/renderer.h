@@ -3,9 +3,11 @@
 //
 // Costs are split by how often they change: the constructor compiles the programs and builds
 // the environment-independent LUTs; setEnvironment() runs the IBL precompute (once per map);
-// setModel() uploads a mesh; draw()/render() are per frame and recompute nothing (a material or
-// camera slider only changes uniforms, except that a lobe weight leaving or reaching 0 selects
-// another specialisation of the shading program, compiled once on first use).
+// setModel() uploads a mesh (setSphere() selects the built-in sphere, which needs no upload: it is
+// ray-cast per fragment, the exact sphere the path tracer traces); draw()/render() are per frame
+// and recompute nothing (a material or camera slider only changes uniforms, except that a lobe
+// weight leaving or reaching 0 selects another specialisation of the shading program, compiled once
+// on first use).
 #pragma once
 
 #include <functional>
@@ -13,6 +15,7 @@
 #include <memory>
 #include <string>
 
+#include "core/camera.h"
 #include "core/mesh.h"
 #include "core/scene.h"
 #include "gl/context.h"
@@ -51,7 +54,14 @@ class Renderer {
     // What the last setEnvironment did (Hit: no precompute program was built or run).
     ibl::CacheOutcome lastIblCacheOutcome() const { return iblCacheOutcome_; }
     void setModel(const Mesh& mesh);
-    bool ready() const { return hasEnvironment_ && indexCount_ > 0; }
+    // The built-in "sphere" as the exact unit sphere of shaders/shared/sphere.glsl, drawn as a
+    // ray-cast impostor: a hull around its silhouette whose fragments intersect each MSAA
+    // sample's camera ray with the sphere (coverage, depth, and the tracer's shading frame).
+    void setSphere();
+    // The model a Scene names: setSphere() for the built-in sphere (isAnalyticSphere), else
+    // setModel(pbr::loadModel(nameOrPath)). Throws pbr::Error as loadModel does.
+    void loadModel(const std::string& nameOrPath);
+    bool ready() const { return hasEnvironment_ && (sphere_ || indexCount_ > 0); }
 
     // Draws background and model into the framebuffer bound to GL_DRAW_FRAMEBUFFER (the GUI's
     // window, or an FBO) over the viewport (0, 0, width, height). Linear radiance out, alpha =
@@ -68,8 +78,13 @@ class Renderer {
     GLuint msTableTexture() const { return msTable_.id(); }
 
   private:
-    // The shading program specialised for the lobes `p` uses (compiled on first use, cached).
-    const gl::Program& shadingProgram(const shading::BsdfParams& p) const;
+    // The shading program specialised for the lobes `p` uses, for meshes or the sphere impostor
+    // (compiled on first use, cached).
+    const gl::Program& shadingProgram(const shading::BsdfParams& p, bool sphere) const;
+    // The model's pass of draw(), with its shading program bound and set up.
+    void drawMesh(bool cullBackFaces) const;
+    void drawSphere(const gl::Program& shading, const CameraFrame& frame,
+                    const glm::mat4& viewProjection, int width, int height) const;
 
     // The background program for one BackgroundKind other than Transparent (likewise cached).
     const gl::Program& backgroundProgram(BackgroundKind kind) const;
@@ -89,6 +104,7 @@ class Renderer {
     glm::vec3 boundsCenter_{0.0f};
     float boundsRadius_ = 1.0f;
     bool closed_ = false;  // isClosedOutward: back faces may be culled
+    bool sphere_ = false;  // setSphere: the impostor instead of the mesh
     // The offscreen targets of render(), kept while the size stays.
     struct Target;
     std::unique_ptr<Target> target_;

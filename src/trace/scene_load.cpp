@@ -18,9 +18,9 @@ void ProgressiveTracer::reset(const Scene& scene) {
     }
     std::shared_ptr<const TraceGeometry> geometry = geometry_;
     if (!geometry || modelName_ != scene.model) {
-        // The canonical sphere is traced exactly; the rasterizer's UV sphere approximates it.
-        geometry = scene.model == "sphere" ? TraceGeometry::makeSphere()
-                                           : TraceGeometry::makeMesh(loadModel(scene.model));
+        // The built-in sphere is traced exactly, as the rasterizer ray-casts it.
+        geometry = isAnalyticSphere(scene.model) ? TraceGeometry::makeSphere()
+                                                 : TraceGeometry::makeMesh(loadModel(scene.model));
         modelName_ = scene.model;
     }
     reset(scene, std::move(environment), std::move(geometry));

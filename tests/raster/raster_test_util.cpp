@@ -9,7 +9,6 @@
 namespace pbr::test {
 
 RasterFixture::RasterFixture(const std::string& environment, const std::string& model) {
-    Mesh mesh = loadModel(model);
     Image env = loadEnvironment(environment);
     context = gl::createHeadlessContext(gl::Backend::OSMesa);
     renderer = std::make_unique<raster::Renderer>();
@@ -18,7 +17,7 @@ RasterFixture::RasterFixture(const std::string& environment, const std::string& 
     if (const char* v = std::getenv("RASTER_PREFILTER")) settings.prefilterSize = std::atoi(v);
     if (const char* v = std::getenv("RASTER_LEVELS")) settings.prefilterLevels = std::atoi(v);
     renderer->setEnvironment(env, settings);
-    renderer->setModel(mesh);
+    renderer->loadModel(model);
 }
 
 Scene canonicalScene(const std::string& preset, const std::string& environment, int size) {

@@ -27,11 +27,11 @@ TEST(RasterRender, CoverageMatchesTheSphereSilhouette) {
     double measured = coverageSum(image);
     std::printf("coverage %.2f px, analytic %.2f px, ratio %.5f\n", measured, analytic,
                 measured / analytic);
-    // Measured ratio 0.99987 (the 128-segment UV sphere's silhouette is an inscribed polygon,
-    // and 4x MSAA quantises the edge coverage); 0.3% allows that, while one pixel of error in
-    // the 58.6-pixel radius (a wrong fov, distance, aspect or pixel-centre convention) moves
-    // the area by 3.4%.
-    EXPECT_NEAR(measured / analytic, 1.0, 0.003)
+    // Measured ratio 1.00010 (the ray-cast sphere's exact silhouette, which 4x MSAA quantises;
+    // the 128-segment UV mesh, an inscribed polygon, gave 0.99987); 0.1% allows that, while one
+    // pixel of error in the 58.6-pixel radius (a wrong fov, distance, aspect or pixel-centre
+    // convention) moves the area by 3.4%.
+    EXPECT_NEAR(measured / analytic, 1.0, 0.001)
         << "measured " << measured << " analytic " << analytic;
     // Coverage is 1 at the centre, 0 in the corner.
     EXPECT_FLOAT_EQ(image.at(64, 64).a, 1.0f);

@@ -191,7 +191,7 @@ int rings(const Args& a) {
     std::unique_ptr<gl::Context> context = gl::createHeadlessContext(gl::Backend::OSMesa);
     raster::Renderer renderer;
     renderer.setEnvironment(loadEnvironment(a.names[1]));
-    renderer.setModel(loadModel("sphere"));
+    renderer.setSphere();
     raster::RenderSettings settings;
     settings.supersample = 4;  // as measureTable
     Image raster = renderer.render(scene, settings);

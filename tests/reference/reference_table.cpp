@@ -20,13 +20,12 @@ std::vector<TableRow> measureTable(const std::filesystem::path& refsDir, int sup
     std::vector<TableRow> rows(presets.size());
     for (size_t p = 0; p < presets.size(); ++p) rows[p].preset = presets[p];
     std::unique_ptr<gl::Context> context = gl::createHeadlessContext(gl::Backend::OSMesa);
-    const Mesh sphere = loadModel("sphere");
     raster::RenderSettings settings;
     settings.supersample = supersample;
     for (const std::string& env : referenceEnvironments()) {
         raster::Renderer renderer;
         renderer.setEnvironment(loadEnvironment(env));
-        renderer.setModel(sphere);
+        renderer.setSphere();
         for (size_t p = 0; p < presets.size(); ++p) {
             Scene scene = canonicalScene(presets[p], env);
             Image raster = renderer.render(scene, settings);

@@ -1,0 +1,79 @@
+// sphere.frag — the built-in unit sphere as a ray-cast impostor: each fragment of a hull around
+// the silhouette (raster/sphere.vert) intersects the camera rays of its pixel with the exact
+// sphere the path tracer traces (the shared sphere.glsl: hit, normal, tangent, bitangent), so
+// both renderers see the same silhouette and frame; the shading is the meshes' (shadeSurface).
+// The coverage of each MSAA sample is its own ray's hit (gl_SampleMask), and gl_FragDepth is the
+// hit's depth through the camera's projection, so the background pass after it still fills
+// exactly the samples the sphere leaves uncovered.
+#include "surface_shading.glsl"
+#include "../shared/sphere.glsl"
+
+uniform mat4 uViewProjection;
+// The camera ray through GL window position (x, y) (pixel centres at +0.5, row 0 at the bottom)
+// is normalize(uRayBase + x uRayDx + y uRayDy): primaryRayDirection (src/core/camera.h) with the
+// film's rows counted from the bottom.
+uniform vec3 uRayBase;
+uniform vec3 uRayDx;
+uniform vec3 uRayDy;
+// The framebuffer's samples (glGetMultisamplefv positions in [0, 1)^2 of the pixel; one sample
+// at the centre without MSAA). At most 32: gl_SampleMask[0]'s bits.
+const int kMaxSamples = 32;
+uniform int uSampleCount;
+uniform vec2 uSamplePositions[kMaxSamples];
+// The discriminant below which no sample of a 2x2 quad can hit (renderer.cpp: the distance of
+// the quad centre's ray from the sphere's centre exceeds 1 by more than any ray of the quad can
+// differ from it).
+uniform float uQuadMissDiscriminant;
+
+vec3 cameraRay(vec2 window) { return normalize(uRayBase + window.x * uRayDx + window.y * uRayDy); }
+
+void main() {
+    // The cheap test first, the same for the four fragments of a 2x2 quad (so the derivatives
+    // in shadeIbl stay defined): a quad whose rays all miss is discarded before any shading, and
+    // llvmpipe skips a block once every lane is discarded.
+    vec2 quadCentre = floor(0.5f * gl_FragCoord.xy) * 2.0f + 1.0f;
+    if (sphereDiscriminant(uEye, cameraRay(quadCentre)) < uQuadMissDiscriminant) discard;
+
+    // Coverage: each sample's ray hits, or not, as the tracer's primary ray through it would.
+    vec2 pixel = floor(gl_FragCoord.xy);
+    int mask = 0;
+    int covered = 0;
+    vec2 coveredSum = vec2(0.0f);
+    for (int i = 0; i < uSampleCount; ++i) {
+        vec2 position = pixel + uSamplePositions[i];
+        if (sphereIntersect(uEye, cameraRay(position)) > 0.0f) {
+            mask |= 1 << i;
+            covered += 1;
+            coveredSum += position;
+        }
+    }
+    // A fully covered pixel shades at its centre, as the mesh path; an edge pixel at the mean of
+    // its covered samples, a point of the (convex) silhouette, where the covered part of the
+    // pixel is. Fragments of the quad with no covered sample still run to the end, writing
+    // nothing, so that their neighbours' derivatives see a continued surface: their ray's
+    // closest approach, pushed onto the sphere by sphereFrame.
+    vec2 shadingPosition = covered > 0 && covered < uSampleCount
+                               ? coveredSum / float(covered)
+                               : gl_FragCoord.xy;
+    vec3 direction = cameraRay(shadingPosition);
+    float t = sphereIntersect(uEye, direction);
+    if (!(t > 0.0f)) t = max(-dot(uEye, direction), 0.0f);
+    SphereFrame f = sphereFrame(uEye, direction, t);
+
+    vec3 V = -direction;
+    vec3 N = f.normal;
+    vec3 B = f.bitangent;
+    // From inside the sphere (an orbit distance below 1) the eye sees the inner side, shaded as
+    // the side facing it, as the meshes' two-sided back faces and the tracer's opaque frames.
+    if (dot(N, V) < 0.0f) {
+        N = -N;
+        B = -B;
+    }
+    fragColor = shadeSurface(N, f.tangent, B, V);
+
+    gl_SampleMask[0] = mask;
+    // Without MSAA gl_SampleMask is ignored: an uncovered fragment writes the far plane, which
+    // fails the depth test against the cleared 1 and so writes nothing either.
+    vec4 clip = uViewProjection * vec4(f.position, 1.0f);
+    gl_FragDepth = mask != 0 ? 0.5f * clip.z / clip.w + 0.5f : 1.0f;
+}
