@@ -40,6 +40,16 @@ FN float sphereIntersect(vec3 origin, vec3 direction) {
     return t0 > 0.0f ? t0 : t1;
 }
 
+// Whether sphereIntersect(origin, direction) finds a hit (is > 0), without its root and
+// division: the line meets the sphere (discriminant >= 0) and the hit lies ahead, which from
+// outside (c > 0) means moving toward the centre (b < 0) and from inside always holds.
+FN bool sphereHit(vec3 origin, vec3 direction) {
+    float b = dot(origin, direction);
+    float c = dot(origin, origin) - 1.0f;
+    vec3 closest = origin - b * direction;
+    return 1.0f - dot(closest, closest) >= 0.0f && (b < 0.0f || c <= 0.0f);
+}
+
 // The shading frame at the hit origin + t direction: the point projected onto |P| = 1 (so that
 // spawned rays start at 1 + offset exactly), the outward normal, the tangent along increasing
 // azimuth of equirect.glsl, phi = atan2(x, -z), i.e. dP/dphi ~ (-P.z, 0, P.x) (the glTF UV
