@@ -17,6 +17,7 @@ uniform float uSourceSize;      // uEnvCube's base face size
 uniform float uSourceMaxLod;    // uEnvCube's last mip
 uniform float uPerceptualRoughness;
 uniform int uGridSize;
+uniform float uGridWarp;  // the warped grid's spacing at its centre, in units of the uniform one
 uniform int uTail;  // 1: add the lobe's tail outside the window from the texel table
 // 1: integrate exactly over every texel of the texel table's mip (texel_table.glsl) instead of
 // sampling: rough lobes are wide enough for a low mip, and the sum cannot miss or over-blur a
@@ -24,6 +25,11 @@ uniform int uTail;  // 1: add the lobe's tail outside the window from the texel 
 uniform int uExact;
 
 out vec4 fragColor;
+
+// NoH of h = normalize(N + L) for unit N and L, from NoL alone: |N + L|^2 = 2 (1 + NoL), so
+// NoH = (1 + NoL) / |N + L| = sqrt((1 + NoL) / 2). The texel sums then need no normalize per
+// texel (D_GGX reads only NoH^2).
+float halfVectorNoH(float NoL) { return sqrt(0.5f + 0.5f * NoL); }
 
 void main() {
     AtlasTexel atlas = atlasTexel(ivec2(gl_FragCoord.xy), int(uSize));
@@ -47,8 +53,7 @@ void main() {
                 vec4 texel = tableDirection(row.x, row.y + x);
                 float NoL = dot(N, texel.xyz);
                 if (NoL <= 0.0f) continue;
-                float NoH = dot(N, normalize(N + texel.xyz));
-                float w = D_GGX(NoH, alpha) * NoL * texel.w;
+                float w = D_GGX(halfVectorNoH(NoL), alpha) * NoL * texel.w;
                 total += tableRadiance(row.x, row.y + x) * w;
                 totalWeight += w;
               }
@@ -58,29 +63,39 @@ void main() {
         return;
     }
     // Narrow lobes: a deterministic quadrature on the tangent plane at N over the lobe's support,
-    // L = normalize(N + x T + y B) on a uGridSize^2 grid over |x|, |y| <= tan(2 atan(8 alpha))
-    // (the half-vector cone tan(theta_h) <= 8 alpha holds 98.5% of the GGX NDF's projected
-    // mass), dOmega = dx dy / (1 + x^2 + y^2)^(3/2), each point read from the mip whose texel
-    // matches the grid spacing. Importance sampling with FIS was measured 74-130% off on dark
-    // texels beside the studio map's small lights (tail samples read whole-face mips).
+    // L = normalize(N + x T + y B) over |x|, |y| <= tan(2 atan(8 alpha)) (the half-vector cone
+    // tan(theta_h) <= 8 alpha holds 98.5% of the GGX NDF's projected mass), dOmega = dx dy /
+    // (1 + x^2 + y^2)^(3/2). The uGridSize^2 points are a midpoint grid in (u, v) in [-1, 1]^2
+    // warped by x = halfWidth u (c + (1 - c) |u|), c = uGridWarp: spacing c halfWidth du at the
+    // lobe's core (|x| < 2 alpha, an eighth of the window), (2 - c) halfWidth du at the edge.
+    // Each point reads the mip whose texel matches its wider spacing (no light between points
+    // is missed, and the core is no longer blurred by the skirt's spacing). Against 96^2
+    // uniform points, 20^2 warped ones (c = 0.4) were closer than the former 24^2 uniform grid
+    // on every face of levels 1 and 2 (relMAE, studio and outdoor; level 2: mean 0.019 -> 0.007,
+    // 0.026 -> 0.009). Importance sampling with FIS was measured 74-130% off on dark texels
+    // beside the studio map's small lights (tail samples read whole-face mips).
     vec3 T = orthonormalTangent(N);
     vec3 B = cross(N, T);
     float halfWidth = min(tan(2.0f * atan(8.0f * alpha)), 4.0f);
-    float spacing = 2.0f * halfWidth / float(uGridSize);
+    float du = 2.0f / float(uGridSize);
+    float c = uGridWarp;
     float sourceTexel = 2.0f / uSourceSize;  // a base-level texel's width on the unit-distance face
-    float lod = clamp(log2(spacing / sourceTexel), 0.0f, uSourceMaxLod);
     vec3 sum = vec3(0.0f);
     float weight = 0.0f;
     for (int j = 0; j < uGridSize; ++j) {
+        float v = -1.0f + (float(j) + 0.5f) * du;
+        float y = halfWidth * v * (c + (1.0f - c) * abs(v));
+        float dy = halfWidth * (c + 2.0f * (1.0f - c) * abs(v)) * du;
         for (int i = 0; i < uGridSize; ++i) {
-            float x = -halfWidth + (float(i) + 0.5f) * spacing;
-            float y = -halfWidth + (float(j) + 0.5f) * spacing;
+            float u = -1.0f + (float(i) + 0.5f) * du;
+            float x = halfWidth * u * (c + (1.0f - c) * abs(u));
+            float dx = halfWidth * (c + 2.0f * (1.0f - c) * abs(u)) * du;
             float r2 = 1.0f + x * x + y * y;
-            vec3 L = normalize(N + x * T + y * B);
             float NoL = inversesqrt(r2);
-            float NoH = dot(N, normalize(N + L));
-            float w = D_GGX(NoH, alpha) * NoL * spacing * spacing / (r2 * sqrt(r2));
-            sum += textureLod(uEnvCube, L, lod).rgb * w;
+            float w = D_GGX(halfVectorNoH(NoL), alpha) * NoL * dx * dy / (r2 * sqrt(r2));
+            float lod = clamp(log2(max(dx, dy) / sourceTexel), 0.0f, uSourceMaxLod);
+            // A cube lookup projects its direction onto the major axis: no normalize needed.
+            sum += textureLod(uEnvCube, N + x * T + y * B, lod).rgb * w;
             weight += w;
         }
     }
@@ -97,10 +112,10 @@ void main() {
                 vec3 L = texel.xyz;
                 float NoL = dot(N, L);
                 if (NoL <= 0.0f) continue;
-                vec2 plane = vec2(dot(L, T), dot(L, B)) / NoL;
-                if (max(abs(plane.x), abs(plane.y)) <= halfWidth) continue;
-                float NoH = dot(N, normalize(N + L));
-                float w = D_GGX(NoH, alpha) * NoL * texel.w;
+                // Inside the window: its point on the tangent plane, (LoT, LoB) / NoL, has
+                // both coordinates within halfWidth (NoL > 0, so no division is needed).
+                if (max(abs(dot(L, T)), abs(dot(L, B))) <= halfWidth * NoL) continue;
+                float w = D_GGX(halfVectorNoH(NoL), alpha) * NoL * texel.w;
                 sum += tableRadiance(row.x, row.y + x) * w;
                 weight += w;
               }

@@ -184,6 +184,11 @@ int mipOfSize(int cubeSize, int size) {
     return level;
 }
 
+// prefilter.frag's grid warp c: the spacing at the lobe's centre over the uniform grid's (the
+// edge gets 2 - c). 0.4 with 20^2 points beat 24^2 uniform ones on every face of levels 1-2;
+// 0.5-0.6 with 18^2 did not on studio's +Z face.
+constexpr float kGridWarp = 0.4f;
+
 // Ends a pass for BakeTimings: waits for the GPU and returns the time since the previous pass.
 class PassClock {
   public:
@@ -311,6 +316,7 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     prefilter_.set("uSourceSize", static_cast<float>(settings.cubeSize));
     prefilter_.set("uSourceMaxLod", static_cast<float>(cubeLevels - 1));
     prefilter_.set("uGridSize", settings.prefilterGridSize);
+    prefilter_.set("uGridWarp", kGridWarp);
     // Narrow lobes whose grid is finer than a base texel read lod 0 (prefilter.frag clamps): a
     // sampler without mips then gives the same texels without llvmpipe's mip-selection work.
     gl::Sampler baseLevelSampler = gl::createSampler();
@@ -332,13 +338,15 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
             useTexelTable(prefilter_, table);
             glBindTextureUnit(0, maps.cube.id());
         }
-        // prefilter.frag's window and grid lod (narrow-lobe branch), to pick the sampler.
+        // prefilter.frag's window and the lod of its warped grid's widest spacing ((2 - c)
+        // halfWidth du at the window's edge, du = 2 / gridSize), to pick the sampler: when even
+        // that is finer than a base texel, every point reads lod 0.
         float alpha = std::max(roughness * roughness, shading::GGX_ALPHA_MIN);
         float halfWidth = std::min(std::tan(2.0f * std::atan(8.0f * alpha)), 4.0f);
-        float gridLod =
-            std::log2(2.0f * halfWidth / static_cast<float>(settings.prefilterGridSize) /
-                      (2.0f / static_cast<float>(settings.cubeSize)));
-        glBindSampler(0, roughness > 0.0f && !exact && gridLod < -0.5f ? baseLevelSampler.id() : 0);
+        float gridLod = std::log2((2.0f - kGridWarp) * halfWidth * 2.0f /
+                                  static_cast<float>(settings.prefilterGridSize) /
+                                  (2.0f / static_cast<float>(settings.cubeSize)));
+        glBindSampler(0, roughness > 0.0f && !exact && gridLod < 0.0f ? baseLevelSampler.id() : 0);
         drawFaceAtlas(fbo.id(), maps.prefiltered.id(), level,
                       std::max(1, settings.prefilterSize >> level), prefilter_);
         glBindSampler(0, 0);  // the texel tables of later levels read the mips
