@@ -17,7 +17,7 @@ uniform float uSourceSize;      // uEnvCube's base face size
 uniform float uSourceMaxLod;    // uEnvCube's last mip
 uniform float uPerceptualRoughness;
 uniform int uGridSize;
-uniform float uGridWarp;  // the warped grid's spacing at its centre, in units of the uniform one
+uniform float uGridWarp;  // the grid's spacing at its centre over the uniform one (1: uniform)
 uniform int uTail;  // 1: add the lobe's tail outside the window from the texel table
 // 1: integrate exactly over every texel of the texel table's mip (texel_table.glsl) instead of
 // sampling: rough lobes are wide enough for a low mip, and the sum cannot miss or over-blur a
@@ -66,14 +66,12 @@ void main() {
     // L = normalize(N + x T + y B) over |x|, |y| <= tan(2 atan(8 alpha)) (the half-vector cone
     // tan(theta_h) <= 8 alpha holds 98.5% of the GGX NDF's projected mass), dOmega = dx dy /
     // (1 + x^2 + y^2)^(3/2). The uGridSize^2 points are a midpoint grid in (u, v) in [-1, 1]^2
-    // warped by x = halfWidth u (c + (1 - c) |u|), c = uGridWarp: spacing c halfWidth du at the
-    // lobe's core (|x| < 2 alpha, an eighth of the window), (2 - c) halfWidth du at the edge.
-    // Each point reads the mip whose texel matches its wider spacing (no light between points
-    // is missed, and the core is no longer blurred by the skirt's spacing). Against 96^2
-    // uniform points, 20^2 warped ones (c = 0.4) were closer than the former 24^2 uniform grid
-    // on every face of levels 1 and 2 (relMAE, studio and outdoor; level 2: mean 0.019 -> 0.007,
-    // 0.026 -> 0.009). Importance sampling with FIS was measured 74-130% off on dark texels
-    // beside the studio map's small lights (tail samples read whole-face mips).
+    // mapped by x = halfWidth u (c + (1 - c) |u|), c = uGridWarp: 1 is the uniform grid; below
+    // 1 its spacing is c halfWidth du at the lobe's core (|x| < 2 alpha, an eighth of the
+    // window) and (2 - c) halfWidth du at the edge (the baker's choice per level). Each point
+    // reads the mip whose texel matches its wider spacing. Importance sampling with FIS was
+    // measured 74-130% off on dark texels beside the studio map's small lights (tail samples
+    // read whole-face mips).
     vec3 T = orthonormalTangent(N);
     vec3 B = cross(N, T);
     float halfWidth = min(tan(2.0f * atan(8.0f * alpha)), 4.0f);

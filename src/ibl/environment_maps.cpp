@@ -184,9 +184,14 @@ int mipOfSize(int cubeSize, int size) {
     return level;
 }
 
-// prefilter.frag's grid warp c: the spacing at the lobe's centre over the uniform grid's (the
-// edge gets 2 - c). 0.4 with 20^2 points beat 24^2 uniform ones on every face of levels 1-2;
-// 0.5-0.6 with 18^2 did not on studio's +Z face.
+// The narrow levels whose uniform grid is finer than a base texel (every point reads lod 0:
+// level 1, roughness 0.04) take prefilter.frag's warped grid instead: kWarpedGridSize^2 points,
+// spacing c = kGridWarp of the uniform one at the lobe's core and 2 - c at the window's edge.
+// Against 96^2 uniform points, 20^2 warped ones (c = 0.4) were closer than 24^2 uniform ones on
+// every face of level 1 (relMAE 0.0001-0.0005 against 0.0001-0.0011, studio and outdoor) and
+// the reference table did not move. Level 2 keeps its uniform, mip-matched grid: warped, it
+// was closer to the brute force too, but copper studio's table cell rose 0.006 (gold fell 0.011).
+constexpr int kWarpedGridSize = 20;
 constexpr float kGridWarp = 0.4f;
 
 // Ends a pass for BakeTimings: waits for the GPU and returns the time since the previous pass.
@@ -315,8 +320,6 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     glBindTextureUnit(0, maps.cube.id());
     prefilter_.set("uSourceSize", static_cast<float>(settings.cubeSize));
     prefilter_.set("uSourceMaxLod", static_cast<float>(cubeLevels - 1));
-    prefilter_.set("uGridSize", settings.prefilterGridSize);
-    prefilter_.set("uGridWarp", kGridWarp);
     // Narrow lobes whose grid is finer than a base texel read lod 0 (prefilter.frag clamps): a
     // sampler without mips then gives the same texels without llvmpipe's mip-selection work.
     gl::Sampler baseLevelSampler = gl::createSampler();
@@ -338,15 +341,22 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
             useTexelTable(prefilter_, table);
             glBindTextureUnit(0, maps.cube.id());
         }
-        // prefilter.frag's window and the lod of its warped grid's widest spacing ((2 - c)
-        // halfWidth du at the window's edge, du = 2 / gridSize), to pick the sampler: when even
+        // prefilter.frag's window and the lod of its grid's widest spacing ((2 - c) halfWidth du
+        // at the window's edge, du = 2 / gridSize), to pick the grid and the sampler: when even
         // that is finer than a base texel, every point reads lod 0.
         float alpha = std::max(roughness * roughness, shading::GGX_ALPHA_MIN);
         float halfWidth = std::min(std::tan(2.0f * std::atan(8.0f * alpha)), 4.0f);
-        float gridLod = std::log2((2.0f - kGridWarp) * halfWidth * 2.0f /
-                                  static_cast<float>(settings.prefilterGridSize) /
-                                  (2.0f / static_cast<float>(settings.cubeSize)));
-        glBindSampler(0, roughness > 0.0f && !exact && gridLod < 0.0f ? baseLevelSampler.id() : 0);
+        auto widestLod = [&](int gridSize, float warp) {
+            return std::log2((2.0f - warp) * halfWidth * 2.0f / static_cast<float>(gridSize) /
+                             (2.0f / static_cast<float>(settings.cubeSize)));
+        };
+        bool warped = widestLod(settings.prefilterGridSize, 1.0f) < 0.0f;
+        int gridSize = warped ? kWarpedGridSize : settings.prefilterGridSize;
+        float warp = warped ? kGridWarp : 1.0f;
+        prefilter_.set("uGridSize", gridSize);
+        prefilter_.set("uGridWarp", warp);
+        bool baseLevel = roughness > 0.0f && !exact && widestLod(gridSize, warp) < 0.0f;
+        glBindSampler(0, baseLevel ? baseLevelSampler.id() : 0);
         drawFaceAtlas(fbo.id(), maps.prefiltered.id(), level,
                       std::max(1, settings.prefilterSize >> level), prefilter_);
         glBindSampler(0, 0);  // the texel tables of later levels read the mips

@@ -23,9 +23,8 @@ struct IblSettings {
     int cubeSize = 256;
     int prefilterSize = 128;
     int prefilterLevels = 6;  // roughness of level i: prefilterLevelRoughness
-    // Narrower lobes: a gridSize^2 quadrature over the lobe's support, warped toward its core
-    // (prefilter.frag; 20^2 warped points were closer to a fine reference than 24^2 uniform).
-    int prefilterGridSize = 20;
+    // Narrower lobes: a gridSize^2 quadrature over the lobe's support (prefilter.frag).
+    int prefilterGridSize = 24;
     // Levels of at least this roughness are integrated exactly over the exactSourceSize mip
     // (prefilter.frag); the narrower ones by the grid quadrature, plus the tail over the
     // tailSourceSize mip from prefilterTailRoughness up.
