@@ -151,32 +151,4 @@ bool MeshGeometry::occluded(const Ray& ray, float tMax) const {
     return r.tfar < 0.0f;
 }
 
-SurfaceFrame MeshGeometry::frame(const Ray& ray, const RayHit& hit) const {
-    const uint32_t* tri = &mesh_.indices[size_t(hit.primitive) * 3];
-    const float w0 = 1.0f - hit.u - hit.v;
-    const glm::vec3& p0 = mesh_.positions[tri[0]];
-    const glm::vec3& p1 = mesh_.positions[tri[1]];
-    const glm::vec3& p2 = mesh_.positions[tri[2]];
-    SurfaceFrame f;
-    // The barycentric point, not origin + t dir: it lies on the triangle's plane to rounding.
-    f.position = w0 * p0 + hit.u * p1 + hit.v * p2;
-    glm::vec3 n =
-        w0 * mesh_.normals[tri[0]] + hit.u * mesh_.normals[tri[1]] + hit.v * mesh_.normals[tri[2]];
-    glm::vec3 ng = glm::cross(p1 - p0, p2 - p0);
-    float ngLen = glm::length(ng);
-    ng = ngLen > 0.0f ? ng / ngLen : -ray.direction;
-    float nLen = glm::length(n);
-    n = nLen > 0.0f ? n / nLen : ng;
-    // The geometric normal points to the side the vertex normals do (winding is not trusted).
-    if (glm::dot(ng, n) < 0.0f) ng = -ng;
-    f.geometricNormal = ng;
-    f.normal = n;
-    glm::vec3 t = glm::vec3(w0 * mesh_.tangents[tri[0]] + hit.u * mesh_.tangents[tri[1]] +
-                            hit.v * mesh_.tangents[tri[2]]);
-    t -= n * glm::dot(n, t);
-    float tLen = glm::length(t);
-    f.tangent = tLen > 1e-6f ? t / tLen : shading::orthonormalTangent(n);
-    return f;
-}
-
 }  // namespace pbr::trace

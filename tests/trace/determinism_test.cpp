@@ -1,6 +1,7 @@
 // Same seed -> bit-identical images whatever the thread count and however the samples are split
 // into passes (per-pixel, per-sample seeding).
 #include <cstring>
+#include <memory>
 
 #include <gtest/gtest.h>
 
@@ -58,6 +59,38 @@ TEST(Determinism, MeshPathIsBitIdenticalAcrossThreadCounts) {
     Image env = sunSkyEnvironment();
     EXPECT_TRUE(identical(traceScene(scene, env, 4, one, mesh).image,
                           traceScene(scene, env, 4, two, mesh).image));
+}
+
+// Passes of at least 8 spp cast a pixel's mesh camera rays as 8-wide Embree packets
+// (tracer.cpp); smaller passes cast them one by one. Both must give the same bits end to end,
+// or an image would depend on how its samples were split into passes. Glass (paths that
+// refract, reflect inside and are shadowed by the object itself) and a plastic shader ball
+// (self-occlusion, silhouettes where the packet's rays hit and miss).
+TEST(Determinism, MeshPacketsAndLonePathsAreBitIdentical) {
+    Image env = sunSkyEnvironment();
+    trace::TraceOptions options;
+    options.threads = 2;
+    options.seed = 5;
+    Material glass = shading::makeDefaultMaterial();
+    glass.transmission = 1.0f;
+    glass.roughness = 0.1f;
+    Material plastic = shading::makeDefaultMaterial();
+    plastic.roughness = 0.35f;
+    struct Case {
+        std::shared_ptr<const trace::TraceGeometry> geometry;
+        Material material;
+    };
+    const Case cases[] = {{trace::TraceGeometry::makeMesh(uvSphereMesh(32, 16)), glass},
+                          {trace::TraceGeometry::makeMesh(loadModel("shaderball")), plastic}};
+    for (const Case& c : cases) {
+        Scene scene = sphereScene(c.material, 20);
+        trace::ProgressiveTracer packets(options), alone(options);
+        packets.reset(scene, std::make_shared<trace::EnvironmentMap>(env), c.geometry);
+        alone.reset(scene, std::make_shared<trace::EnvironmentMap>(env), c.geometry);
+        packets.addSamples(8);                            // one pass: camera packets of 8
+        for (int i = 0; i < 8; ++i) alone.addSamples(1);  // eight passes: ray by ray
+        EXPECT_TRUE(identical(packets.image(), alone.image()));
+    }
 }
 
 }  // namespace
