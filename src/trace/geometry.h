@@ -3,11 +3,14 @@
 // the two (no virtual call per ray); TraceGeometry holds one of them.
 #pragma once
 
+#include <cmath>
 #include <memory>
+#include <utility>
 
 #include <glm/glm.hpp>
 
 #include "core/mesh.h"
+#include "core/shading.h"
 
 namespace pbr::trace {
 
@@ -73,6 +76,64 @@ class MeshGeometry {
     Mesh mesh_;
     float epsilon_;
 };
+
+// The sphere's per-ray functions are inline: the integrator's flattened loop takes them in, with
+// no call, no RayHit or SurfaceFrame through memory, per ray (callgrind: 3.9% fewer
+// instructions per canonical sphere path than out of line; the same bits).
+// The intersection and the frame are the shared shaders/shared/sphere.glsl, which the
+// rasterizer's impostor (shaders/raster/sphere.frag) runs per fragment.
+inline bool SphereGeometry::intersect(const Ray& ray, float tMax, RayHit& hit) const {
+    float t = shading::sphereIntersect(ray.origin, ray.direction);
+    if (!(t > 0.0f) || t >= tMax) return false;
+    hit.t = t;
+    hit.primitive = 0;
+    hit.u = hit.v = 0.0f;
+    return true;
+}
+
+inline bool SphereGeometry::occluded(const Ray& ray, float tMax) const {
+    RayHit hit;
+    return intersect(ray, tMax, hit);
+}
+
+inline SurfaceFrame SphereGeometry::frame(const Ray& ray, const RayHit& hit) const {
+    const shading::SphereFrame sphere = shading::sphereFrame(ray.origin, ray.direction, hit.t);
+    SurfaceFrame f;
+    f.position = sphere.position;
+    f.geometricNormal = sphere.normal;
+    f.normal = sphere.normal;
+    f.tangent = sphere.tangent;
+    return f;
+}
+
+// Inline for the same reason: once per path vertex.
+inline SurfaceFrame MeshGeometry::frame(const Ray& ray, const RayHit& hit) const {
+    const uint32_t* tri = &mesh_.indices[size_t(hit.primitive) * 3];
+    const float w0 = 1.0f - hit.u - hit.v;
+    const glm::vec3& p0 = mesh_.positions[tri[0]];
+    const glm::vec3& p1 = mesh_.positions[tri[1]];
+    const glm::vec3& p2 = mesh_.positions[tri[2]];
+    SurfaceFrame f;
+    // The barycentric point, not origin + t dir: it lies on the triangle's plane to rounding.
+    f.position = w0 * p0 + hit.u * p1 + hit.v * p2;
+    glm::vec3 n =
+        w0 * mesh_.normals[tri[0]] + hit.u * mesh_.normals[tri[1]] + hit.v * mesh_.normals[tri[2]];
+    glm::vec3 ng = glm::cross(p1 - p0, p2 - p0);
+    float ngLen = glm::length(ng);
+    ng = ngLen > 0.0f ? ng / ngLen : -ray.direction;
+    float nLen = glm::length(n);
+    n = nLen > 0.0f ? n / nLen : ng;
+    // The geometric normal points to the side the vertex normals do (winding is not trusted).
+    if (glm::dot(ng, n) < 0.0f) ng = -ng;
+    f.geometricNormal = ng;
+    f.normal = n;
+    glm::vec3 t = glm::vec3(w0 * mesh_.tangents[tri[0]] + hit.u * mesh_.tangents[tri[1]] +
+                            hit.v * mesh_.tangents[tri[2]]);
+    t -= n * glm::dot(n, t);
+    float tLen = glm::length(t);
+    f.tangent = tLen > 1e-6f ? t / tLen : shading::orthonormalTangent(n);
+    return f;
+}
 
 // One of the two; the tracer dispatches on it once per tile.
 struct TraceGeometry {
