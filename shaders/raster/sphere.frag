@@ -2,13 +2,12 @@
 // the silhouette (raster/sphere.vert) intersects the camera rays of its pixel with the exact
 // sphere the path tracer traces (the shared sphere.glsl: hit, normal, tangent, bitangent), so
 // both renderers see the same silhouette and frame; the shading is the meshes' (shadeSurface).
-// The coverage of each MSAA sample is its own ray's hit (gl_SampleMask), and gl_FragDepth is the
-// hit's depth through the camera's projection, so the background pass after it still fills
-// exactly the samples the sphere leaves uncovered.
+// The coverage of each MSAA sample is its own ray's hit (gl_SampleMask); the hull is convex and
+// drawn alone, so each sample is written at most once and no depth is tested: the renderer
+// composites the background behind the resolved coverage.
 #include "surface_shading.glsl"
 #include "../shared/sphere.glsl"
 
-uniform mat4 uViewProjection;
 // The camera ray through GL window position (x, y) (pixel centres at +0.5, row 0 at the bottom)
 // is normalize(uRayBase + x uRayDx + y uRayDy): primaryRayDirection (src/core/camera.h) with the
 // film's rows counted from the bottom.
@@ -74,8 +73,7 @@ void main() {
     fragColor = shadeSurface(N, f.tangent, B, V);
 
     gl_SampleMask[0] = mask;
-    // Without MSAA gl_SampleMask is ignored: an uncovered fragment writes the far plane, which
-    // fails the depth test against the cleared 1 and so writes nothing either.
-    vec4 clip = uViewProjection * vec4(f.position, 1.0f);
-    gl_FragDepth = mask != 0 ? 0.5f * clip.z / clip.w + 0.5f : 1.0f;
+    // Without MSAA gl_SampleMask is ignored: an uncovered fragment is discarded instead (after
+    // the shading, whose derivatives its neighbours needed).
+    if (mask == 0) discard;
 }

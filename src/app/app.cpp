@@ -505,8 +505,9 @@ bool App::frame() {
                     rasterKey_->height == key.height && rasterKey_->samples == key.samples &&
                     rasterKey_->inputs == key.inputs && sameRender(rasterKey_->scene, key.scene);
         if (!same) {
-            display_->beginRaster(key.width, key.height, key.samples);
-            renderer_->draw(key.scene, key.width, key.height);
+            const raster::FrameTargets targets =
+                display_->beginRaster(key.width, key.height, key.samples);
+            renderer_->draw(key.scene, targets, key.width, key.height);
             display_->endRaster();
             rasterKey_ = std::move(key);
             redrewRaster_ = true;

@@ -33,7 +33,7 @@ DisplayPass::DisplayPass()
     maxSamples_ = std::max(1, static_cast<int>(maxSamples));
 }
 
-void DisplayPass::beginRaster(int width, int height, int samples) {
+raster::FrameTargets DisplayPass::beginRaster(int width, int height, int samples) {
     samples = std::clamp(samples, 1, maxSamples_);
     if (width != rasterWidth_ || height != rasterHeight_ || samples != samples_ || !msFbo_) {
         samples_ = samples;
@@ -66,11 +66,12 @@ void DisplayPass::beginRaster(int width, int height, int samples) {
     }
     glBindFramebuffer(GL_FRAMEBUFFER, msFbo_.id());
     gl::checkFramebuffer("gui raster target");
+    glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo_.id());
+    gl::checkFramebuffer("gui resolved raster target");
+    return {msFbo_.id(), resolveFbo_.id()};
 }
 
 void DisplayPass::endRaster() {
-    glBlitNamedFramebuffer(msFbo_.id(), resolveFbo_.id(), 0, 0, rasterWidth_, rasterHeight_, 0, 0,
-                           rasterWidth_, rasterHeight_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     ++rasterGeneration_;
 }

@@ -1,6 +1,7 @@
-// display_pass.h — the GPU side of the view: the raster target the Renderer draws into
-// (multisampled, resolved to a float texture), the textures of the traced film and the heat
-// map, and the pass that tone maps them into the window (shaders/app/display.frag).
+// display_pass.h — the GPU side of the view: the raster targets the Renderer draws into
+// (multisampled, and the float texture it resolves and composites into), the textures of the traced
+// film and the heat map, and the pass that tone maps them into the window
+// (shaders/app/display.frag).
 #pragma once
 
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include "gl/gl_objects.h"
 #include "gl/program.h"
 #include "image/image.h"
+#include "raster/renderer.h"
 
 namespace pbr::app {
 
@@ -21,11 +23,11 @@ class DisplayPass {
   public:
     DisplayPass();  // needs a current context
 
-    // Binds the raster target of `width` x `height` with `samples` MSAA samples (1 = none;
-    // clamped to GL_MAX_SAMPLES), reallocated when either changes, as the draw framebuffer; the
-    // Renderer then draws into it.
-    void beginRaster(int width, int height, int samples);
-    // Resolves the samples into the texture display() reads.
+    // The raster target of `width` x `height` with `samples` MSAA samples (1 = none; clamped to
+    // GL_MAX_SAMPLES) and its resolved texture, reallocated when either changes, for the
+    // Renderer's draw() (which resolves into the texture display() reads).
+    raster::FrameTargets beginRaster(int width, int height, int samples);
+    // After the Renderer's draw(): the resolved texture holds a new frame.
     void endRaster();
 
     void uploadTraced(const Image& image);

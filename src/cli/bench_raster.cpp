@@ -242,6 +242,14 @@ void run(const BenchOptions& o) {
     glNamedFramebufferRenderbuffer(fbo.id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.id());
     glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
     gl::checkFramebuffer("the benchmark target");
+    // draw() resolves into it and composites the background there, as in the GUI.
+    gl::Texture resolved = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(resolved.id(), 1, GL_RGBA16F, width, height);
+    gl::Framebuffer resolveFbo = gl::createFramebuffer();
+    glNamedFramebufferTexture(resolveFbo.id(), GL_COLOR_ATTACHMENT0, resolved.id(), 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo.id());
+    gl::checkFramebuffer("the benchmark's resolve target");
+    const raster::FrameTargets targets{fbo.id(), resolveFbo.id()};
     scene.view.width = width;
     scene.view.height = height;
     // Three models, one renderer each, their frames interleaved so that a change of the
@@ -263,15 +271,14 @@ void run(const BenchOptions& o) {
             renderers[m]->setEnvironment(env);
         }
         renderers[m]->loadModel(models[m]);
-        glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());  // the bake binds its own
-        renderers[m]->draw(scene, width, height);     // warm-up: shader variants, texture residency
+        renderers[m]->draw(scene, targets, width, height);  // warm-up: programs, residency
     }
     glFinish();
     for (int i = 0; i < o.frames; ++i) {
         scene.camera.azimuthDeg = static_cast<float>(i) * 3.0f;  // as an orbiting user would
         for (int m = 0; m < kModels; ++m) {
             LapClock clock;
-            renderers[m]->draw(scene, width, height);
+            renderers[m]->draw(scene, targets, width, height);
             glFinish();
             LapTime t = clock.lap();
             frames[m].push_back(t.wallMs);
@@ -300,9 +307,11 @@ void run(const BenchOptions& o) {
     const char* const rowNames[kModels] = {
         "sphere (ray-cast)", "the sphere's UV mesh (sphere.gltf by path)", "shaderball (mesh)"};
     for (int m = 0; m < kModels; ++m)
-        std::printf("| frame: draw() at %dx%d, 4x MSAA, %s | %.1f ms (CPU %.1f ms) | %s | %d |\n",
-                    width, height, rowNames[m], median(frames[m]), median(framesCpu[m]),
-                    m == 0 ? "<= 33 ms" : "-", o.frames);
+        std::printf(
+            "| frame: draw() at %dx%d, 4x MSAA (resolve included), %s | %.1f ms (CPU %.1f ms) | %s "
+            "| %d |\n",
+            width, height, rowNames[m], median(frames[m]), median(framesCpu[m]),
+            m == 0 ? "<= 33 ms" : "-", o.frames);
 
     std::printf("\ncold start (caches warm), one run with --stage-times:%s\n", coldStages.c_str());
     printStages(stages, env, contextMs, bakerMs, firstBakeMs, gpuLutMs);

@@ -238,7 +238,7 @@ void Renderer::setModel(const Mesh& mesh) {
     closed_ = isClosedOutward(mesh);
 }
 
-void Renderer::draw(const Scene& scene, int width, int height) const {
+void Renderer::draw(const Scene& scene, const FrameTargets& targets, int width, int height) const {
     if (!ready()) throw Error("raster: draw() needs an environment and a model", 1);
     CameraFrame frame = cameraFrame(scene.camera, width, height);
     // Depth range from the model's bounding sphere: tight planes keep 24-bit depth precise.
@@ -247,26 +247,47 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     float nearestDistance = centerDistance - 1.01f * boundsRadius_;
     float zNear = std::max(nearestDistance, 1e-4f * zFar);
     glm::mat4 viewProjection = projectionMatrix(frame, zNear, zFar) * viewMatrix(frame);
-    float rotation = glm::radians(scene.environmentRotationDeg);
 
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.multisampled);
+    // Back faces of a closed mesh are hidden from an eye outside it; with the bounding sphere
+    // wholly in front of the near plane (zNear not clamped) no clipping opens the mesh.
+    drawModel(scene, frame, viewProjection, closed_ && nearestDistance >= zNear, width, height);
+    // The resolve averages the samples: radiance box-filtered, alpha = covered fraction.
+    glBlitNamedFramebuffer(targets.multisampled, targets.resolved, 0, 0, width, height, 0, 0, width,
+                           height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.resolved);
+    if (scene.view.background.kind != BackgroundKind::Transparent)
+        drawBackground(scene, frame, viewProjection, width, height);
+    glBindVertexArray(0);
+}
+
+void Renderer::drawModel(const Scene& scene, const CameraFrame& frame,
+                         const glm::mat4& viewProjection, bool cullBackFaces, int width,
+                         int height) const {
     glViewport(0, 0, width, height);
     glDisable(GL_BLEND);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-    glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    if (scene.view.background.kind == BackgroundKind::Transparent) {
-        // The transparent background is (0, 0, 0, 0) exactly: a clear writes it without shading.
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(0, 0, width, height);
-        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-        glDisable(GL_SCISSOR_TEST);
+    // Uncovered samples stay (0, 0, 0, 0): after the resolve, alpha is the coverage and the
+    // radiance is premultiplied by it, as the background's composite needs.
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, width, height);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    GLbitfield clear = GL_COLOR_BUFFER_BIT;
+    // The sphere impostor is one convex hull whose fragments write each covered sample once
+    // (sphere.frag discards the uncovered ones): it needs no depth test, so no depth clear or
+    // per-sample depth writes. A mesh hides its own far side by depth.
+    if (!sphere_) {
+        glClearDepth(1.0);
+        clear |= GL_DEPTH_BUFFER_BIT;
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+    } else {
+        glDisable(GL_DEPTH_TEST);
     }
+    glClear(clear);
+    glDisable(GL_SCISSOR_TEST);
 
-    // Model first; the background then writes only the samples the model left uncovered.
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
     const shading::BsdfParams params =
         shading::makeBsdfParams(scene.material, scene.energyCompensation);
     const gl::Program& shading = shadingProgram(params, sphere_);
@@ -275,7 +296,7 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     shading.set("uEye", frame.eye);
     setBsdfParams(shading, params);
     shading.set("uClearcoatGloss", scene.material.clearcoatGloss);
-    shading.set("uEnvRotation", rotation);
+    shading.set("uEnvRotation", glm::radians(scene.environmentRotationDeg));
     shading.set("uPrefilteredMaxLod", static_cast<float>(environment_.prefilterLevels - 1));
     glBindTextureUnit(kMsTable, msTable_.id());
     glBindTextureUnit(kDfg, luts_.dfg.id());
@@ -285,39 +306,42 @@ void Renderer::draw(const Scene& scene, int width, int height) const {
     glBindTextureUnit(kEquirect, environment_.equirect.id());
     for (GLuint i = 0; i < 2; ++i)
         glBindTextureUnit(kDiffuseMoments + i, environment_.diffuseMoments[i].id());
-    if (sphere_) {
+    // On the default sphere's mesh the culled back faces were 57% of the frame's CPU time.
+    if (sphere_)
         drawSphere(shading, frame, viewProjection, width, height);
-    } else {
-        // Back faces of a closed mesh are hidden from an eye outside it; with the bounding
-        // sphere wholly in front of the near plane (zNear not clamped) no clipping opens the
-        // mesh. On the default sphere's mesh the culled back faces were 57% of the frame's CPU
-        // time.
-        drawMesh(closed_ && nearestDistance >= zNear);
-    }
+    else
+        drawMesh(cullBackFaces);
+    glDisable(GL_DEPTH_TEST);
+}
 
-    // Background, alpha 0, behind the model: depth range [1, 1] puts it on the far plane, where
-    // LEQUAL passes only the samples the model left at the cleared depth 1.
-    if (scene.view.background.kind != BackgroundKind::Transparent) {
-        glDepthFunc(GL_LEQUAL);
-        glDepthMask(GL_FALSE);
-        glDepthRange(1.0, 1.0);
-        const gl::Program& background = backgroundProgram(scene.view.background.kind);
-        background.use();
-        background.set("uBlurLod", std::sqrt(kBlurRoughness) *
-                                       static_cast<float>(environment_.prefilterLevels - 1));
-        background.set("uEnvRotation", rotation);
-        background.set("uColor", scene.view.background.color);
-        background.set("uInverseViewProjection", glm::inverse(viewProjection));
-        background.set("uViewport",
-                       glm::vec2(static_cast<float>(width), static_cast<float>(height)));
-        background.set("uEye", frame.eye);  // uEquirect: bound for the shading pass above
-        glBindVertexArray(emptyVao_.id());
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        glDepthRange(0.0, 1.0);
-        glDepthFunc(GL_LESS);
-        glDepthMask(GL_TRUE);
-    }
-    glBindVertexArray(0);
+void Renderer::drawBackground(const Scene& scene, const CameraFrame& frame,
+                              const glm::mat4& viewProjection, int width, int height) const {
+    // The box-filter resolve is linear, so compositing the background behind the resolved
+    // model, model + (1 - alpha) background (premultiplied "over", Porter and Duff 1984), gives
+    // the pixel that the background written into each uncovered sample and resolved gave, up
+    // to float rounding: its fragment shader ran once per pixel, at the centre, then too. At
+    // one sample per pixel it pays a quarter of the per-sample depth tests and writes at 4x
+    // MSAA, which were half of the 720p frame's CPU time on llvmpipe. Alpha stays the
+    // coverage.
+    glViewport(0, 0, width, height);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ZERO, GL_ONE);
+    const gl::Program& background = backgroundProgram(scene.view.background.kind);
+    background.use();
+    background.set("uBlurLod", std::sqrt(kBlurRoughness) *
+                                   static_cast<float>(environment_.prefilterLevels - 1));
+    background.set("uEnvRotation", glm::radians(scene.environmentRotationDeg));
+    background.set("uColor", scene.view.background.color);
+    background.set("uInverseViewProjection", glm::inverse(viewProjection));
+    background.set("uViewport", glm::vec2(static_cast<float>(width), static_cast<float>(height)));
+    background.set("uEye", frame.eye);
+    glBindTextureUnit(kPrefiltered, environment_.prefiltered.id());
+    glBindTextureUnit(kEquirect, environment_.equirect.id());
+    glBindVertexArray(emptyVao_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_BLEND);
 }
 
 void Renderer::drawMesh(bool cullBackFaces) const {
@@ -396,14 +420,12 @@ Image Renderer::render(const Scene& scene, const RenderSettings& settings) {
     }
     glBindFramebuffer(GL_FRAMEBUFFER, target_->msaa.id());
     gl::checkFramebuffer("the render target");
+    glBindFramebuffer(GL_FRAMEBUFFER, target_->resolve.id());
+    gl::checkFramebuffer("the resolve target");
     Scene frameScene = scene;
     frameScene.view.width = width;
     frameScene.view.height = height;
-    draw(frameScene, width, height);
-    // The resolve averages the samples: radiance box-filtered, alpha = covered fraction.
-    glBlitNamedFramebuffer(target_->msaa.id(), target_->resolve.id(), 0, 0, width, height, 0, 0,
-                           width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, target_->resolve.id());
+    draw(frameScene, {target_->msaa.id(), target_->resolve.id()}, width, height);
     std::vector<glm::vec4> pixels(static_cast<size_t>(width) * static_cast<size_t>(height));
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, pixels.data());

@@ -39,6 +39,14 @@ struct RenderSettings {
     bool iblCache = true;
 };
 
+// The framebuffers of one draw(), both at least width x height. `multisampled` (any sample
+// count, one included) holds the model and needs a depth attachment for meshes (the sphere
+// impostor tests no depth); `resolved` has one sample per pixel and a float colour attachment.
+struct FrameTargets {
+    GLuint multisampled = 0;
+    GLuint resolved = 0;
+};
+
 class Renderer {
   public:
     // Needs a current OpenGL 4.5 context (gl::Context::makeCurrent) for its whole life.
@@ -63,11 +71,13 @@ class Renderer {
     void loadModel(const std::string& nameOrPath);
     bool ready() const { return hasEnvironment_ && (sphere_ || indexCount_ > 0); }
 
-    // Draws background and model into the framebuffer bound to GL_DRAW_FRAMEBUFFER (the GUI's
-    // window, or an FBO) over the viewport (0, 0, width, height). Linear radiance out, alpha =
-    // coverage; the caller's framebuffer decides about MSAA and tone mapping. It needs a depth
-    // attachment: the model hides itself and, drawn first, the background behind it.
-    void draw(const Scene& scene, int width, int height) const;
+    // One frame over (0, 0, width, height) of the caller's two framebuffers: the model into
+    // targets.multisampled (cleared to transparent: linear radiance premultiplied by coverage),
+    // its samples averaged into targets.resolved, and there the background composited behind it
+    // at one sample per pixel, out = model + (1 - alpha) background, alpha = coverage (nothing
+    // for the transparent background). Leaves targets.resolved bound; tone mapping is the
+    // caller's.
+    void draw(const Scene& scene, const FrameTargets& targets, int width, int height) const;
 
     // Renders scene.view.width x height into an internal float target and reads it back: linear
     // Rec.709 radiance, alpha = coverage, row 0 at the top. Throws pbr::Error if not ready().
@@ -81,7 +91,12 @@ class Renderer {
     // The shading program specialised for the lobes `p` uses, for meshes or the sphere impostor
     // (compiled on first use, cached).
     const gl::Program& shadingProgram(const shading::BsdfParams& p, bool sphere) const;
-    // The model's pass of draw(), with its shading program bound and set up.
+    // The passes of draw(): the model into the bound multisampled framebuffer, then the
+    // background behind the resolved model in the bound single-sample one.
+    void drawModel(const Scene& scene, const CameraFrame& frame, const glm::mat4& viewProjection,
+                   bool cullBackFaces, int width, int height) const;
+    void drawBackground(const Scene& scene, const CameraFrame& frame,
+                        const glm::mat4& viewProjection, int width, int height) const;
     void drawMesh(bool cullBackFaces) const;
     void drawSphere(const gl::Program& shading, const CameraFrame& frame,
                     const glm::mat4& viewProjection, int width, int height) const;

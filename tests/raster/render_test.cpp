@@ -1,5 +1,6 @@
 // Render smoke tests: coverage against the sphere's analytic silhouette, every Disney parameter
 // visibly changes the image, the furnace cases, and bit-identical repeated renders.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -143,6 +144,50 @@ TEST(RasterRender, FurnaceLambertianShowsItsAlbedo) {
     applyMaterialOverride(scene.material, "baseColor=0.7,0.7,0.7");
     Image image = f.renderer->render(scene);
     EXPECT_LT(maxDeviationFromOne(image, 0.7f), 0.01);
+}
+
+// The background is composited behind the resolved model (Renderer::draw): over a solid colour
+// c each pixel is the transparent render's premultiplied radiance plus (1 - alpha) c, and alpha
+// stays the coverage, on the sphere impostor (no depth test) and on a mesh (depth-tested), at 4x
+// MSAA and without. Measured difference 0 on llvmpipe (its blend rounds as this C++ does); the
+// bound 1e-6 leaves a fused multiply-add's rounding to another driver, where a wrong blend
+// factor or an overwritten alpha is off by a whole c or a whole coverage step.
+TEST(RasterRender, BackgroundIsCompositedBehindTheCoverage) {
+    const glm::vec3 color(0.25f, 0.5f, 2.0f);
+    for (const char* model : {"sphere", "shaderball"}) {
+        RasterFixture f("studio", model);
+        for (int samples : {4, 1}) {
+            Scene scene = canonicalScene("red_plastic", "studio", 96);
+            raster::RenderSettings settings;
+            settings.msaaSamples = samples;
+            scene.view.background.kind = BackgroundKind::Transparent;
+            Image alone = f.renderer->render(scene, settings);
+            scene.view.background.kind = BackgroundKind::Color;
+            scene.view.background.color = color;
+            Image composite = f.renderer->render(scene, settings);
+            int partial = 0, empty = 0;
+            float worst = 0.0f;
+            for (size_t k = 0; k < alone.pixels.size(); ++k) {
+                const glm::vec4 a = alone.pixels[k], b = composite.pixels[k];
+                ASSERT_EQ(a.a, b.a) << model << " " << samples << "x, pixel " << k;
+                partial += a.a > 0.0f && a.a < 1.0f ? 1 : 0;
+                empty += a.a == 0.0f ? 1 : 0;
+                const glm::vec3 expected = glm::vec3(a) + (1.0f - a.a) * color;
+                for (int c = 0; c < 3; ++c)
+                    worst = std::max(worst,
+                                     std::abs(b[c] - expected[c]) / std::max(expected[c], 1e-6f));
+            }
+            std::printf(
+                "%s %dx: %d edge pixels, %d background pixels, largest relative "
+                "difference %.3g\n",
+                model, samples, partial, empty, static_cast<double>(worst));
+            if (samples > 1) {
+                EXPECT_GT(partial, 100) << model;
+            }
+            EXPECT_GT(empty, 1000) << model;
+            EXPECT_LT(worst, 1e-6f) << model << " " << samples << "x";
+        }
+    }
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ TEST(SphereImpostor, MatchesTheUvSphereMesh) {
 // Edges are antialiased: silhouette pixels take the fraction of their 4 samples the sphere
 // covers, about as many pixels as along the mesh's edge (measured: 264 impostor, 262 mesh); and
 // the pixels that both leave uncovered (5472 of 16384; the disc is 10771) are the background
-// pass's: the impostor's depth leaves their samples at the far plane. They differ from the
+// composite's alone: the impostor leaves their coverage 0. They differ from the
 // mesh render's by float rounding only (measured 1.75e-5 relative at most: the depth planes,
 // from the exact radius 1 instead of the mesh's bounding sqrt(3), change the background's
 // inverse matrix), where a sample shaded by the sphere would differ by its whole radiance.
@@ -104,7 +104,7 @@ TEST(SphereImpostor, TransparentBackgroundIsZeroOutside) {
 }
 
 // Without MSAA each pixel is its centre's ray: covered or not (an uncovered fragment of the hull
-// writes the far plane and fails the depth test). The disc's area stays within 0.3% of the
+// is discarded). The disc's area stays within 0.3% of the
 // analytic 10771 pixels (measured 10764; a pixel more of radius is 3.4%).
 TEST(SphereImpostor, WithoutMsaaCoverageIsThePixelCentresRay) {
     Scene scene = canonicalScene("red_plastic", "studio", 128);
