@@ -319,10 +319,10 @@ void Renderer::drawBackground(const Scene& scene, const CameraFrame& frame,
     // The box-filter resolve is linear, so compositing the background behind the resolved
     // model, model + (1 - alpha) background (premultiplied "over", Porter and Duff 1984), gives
     // the pixel that the background written into each uncovered sample and resolved gave, up
-    // to float rounding: its fragment shader ran once per pixel, at the centre, then too. At
-    // one sample per pixel it pays a quarter of the per-sample depth tests and writes at 4x
-    // MSAA, which were half of the 720p frame's CPU time on llvmpipe. Alpha stays the
-    // coverage.
+    // to float rounding: its fragment shader ran once per pixel, at the centre, then too. One
+    // blended write per pixel instead of a depth test and a write per uncovered sample: the
+    // 720p sphere frame, resolve included, went 113 -> 99 ms CPU on llvmpipe (README). Alpha
+    // stays the coverage.
     glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
