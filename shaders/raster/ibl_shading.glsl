@@ -171,9 +171,18 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     float halfTrace = 0.5f * (cdd + cpp);
     float root = sqrt(max(halfTrace * halfTrace - (cdd * cpp - cdp * cdp), 0.0f));
     float major = halfTrace + root, minor = max(halfTrace - root, 0.0f);
-    // Major eigenvector in (in-plane, across) coordinates.
-    vec2 e = abs(cdp) > 1e-12f ? normalize(vec2(cdp, major - cdd))
-                               : (cdd >= cpp ? vec2(1.0f, 0.0f) : vec2(0.0f, 1.0f));
+    // Major eigenvector in (in-plane, across) coordinates, from the row of C - major I that
+    // does not cancel: (major - cpp, cdp) when cdd >= cpp, else (cdp, major - cdd). The
+    // other row, (cdp, major - cdd) whatever the order, is two rounding residues for an
+    // isotropic lobe (cdp ~ 0, major ~ cdd), so its taps went along a random axis unless the
+    // pixel's footprint made cdp large enough; the mesh's normal noise did, the exact sphere
+    // does not (relMAE studio/outdoor: car_paint 0.171/0.080 -> 0.139/0.074, copper
+    // 0.190/0.050 -> 0.213/0.051, red_plastic 0.046/0.032 -> 0.048/0.031, polished_gold
+    // 0.1313 -> 0.1321 studio; the other cells within 0.0001).
+    vec2 e = cdd >= cpp ? vec2(major - cpp, cdp) : vec2(cdp, major - cdd);
+    float eLen2 = dot(e, e);
+    e = eLen2 > 1e-20f ? e * inversesqrt(eLen2)
+                       : (cdd >= cpp ? vec2(1.0f, 0.0f) : vec2(0.0f, 1.0f));
     vec3 inPlane = normalize(cross(across, R));
     vec3 axis = e.x * inPlane + e.y * across;
     float minorAlpha = sqrt(minor);
