@@ -44,14 +44,22 @@ vec3 prefilteredRadiance(vec3 d, float perceptualRoughness) {
     return textureLod(uPrefiltered, envDirection(d), lod).rgb;
 }
 
-// Footprint and source of the sharp lobes (measured against the tracer, relMAE studio/outdoor):
-// kFootprintScale: the textureGrad footprint per unit GGX alpha (chrome 0.027/0.039 at 1,
-// 0.027/0.041 at 2, 0.022/0.052 at 4); kPixelFootprint scales the pixel's covariance (chrome
-// 0.033/0.064 at 0.5, 0.027/0.041 at 1, 0.025/0.044 at 2, 0.131/0.103 at 4). Below
-// kSharpAlpha.x the taps read the source equirect, above kSharpAlpha.y the prefiltered chain,
-// whose levels 0 and 1 (128^2 and 64^2 faces) blur more than such lobes.
-const float kFootprintScale = 2.0f;
-const float kPixelFootprint = 1.0f;
+// Footprint and source of the sharp lobes. textureGrad over `width` picks the mip whose texel is
+// `width`; the box-built mips (s^2 / 12) and the bilinear tap (s^2 / 6) filter with standard
+// deviation width / 2. kFootprintScale: the width per unit GGX alpha that matches the GGX lobe's
+// core: its slope density falls to half at s = alpha sqrt(sqrt(2) - 1), i.e. L = 1.287 alpha,
+// which a Gaussian of deviation 1.093 alpha shares (width = 2.187 alpha). kPixelFootprint:
+// the pixel's box (variance |d|^2 / 12 in L) enters alpha^2 as kPixelFootprint |d|^2 / 24,
+// which that filter then reads as deviation exactly sqrt(|d|^2 / 12). Against the tracer on the
+// exact sphere (relMAE studio/outdoor, table total of the 36 cells, kCoatTopLogAlpha -2):
+// scale 2 / pixel 1 (as measured on the UV mesh): chrome 0.0108/0.0138, glass 0.1645/0.0182,
+// total 2.1633; 2 / 2: chrome 0.0084/0.0126, glass 0.1617/0.0222, total 2.1619; 2.83 / 1:
+// 2.1649; 1.41 / 2: 2.1600; 1.41 / 4: 2.1860 (glass outdoor 0.0335); as here (2.187 / 1.67):
+// chrome 0.0091/0.0126, glass 0.1608/0.0208, total 2.1601. Below kSharpAlpha.x the taps read
+// the source equirect, above kSharpAlpha.y the prefiltered chain, whose levels 0 and 1 (128^2
+// and 64^2 faces) blur more than such lobes.
+const float kFootprintScale = 2.187f;
+const float kPixelFootprint = 8.0f / (kFootprintScale * kFootprintScale);
 const vec2 kSharpAlpha = vec2(0.002f, 0.008f);
 // The source equirect averaged over a round footprint `width` radians across about d, through
 // the equirect's own mips (textureGrad with the mapping's analytic Jacobian, so the u seam and
@@ -231,10 +239,13 @@ vec3 footprintLobeRadiance(vec3 d, float alpha, vec3 ddx, vec3 ddy) {
 // lies beyond 11 degrees of R, which one sharp lookup misses and one round lookup at alpha
 // blurs into the peak. The log-a range is split at the midpoints between the sharp lobe
 // (the source equirect) and the prefiltered levels above it (alpha_k = (k/max)^4).
-// kCoatTopLogAlpha: where the log-a range ends, measured (car_paint relMAE studio/outdoor:
-// 0.157/0.096 at log a = -0.7, 0.157/0.088 at -1.5, 0.164/0.083 at -2.5; one round lookup at
-// alpha: 0.187/0.096).
-const float kCoatTopLogAlpha = -1.5f;
+// kCoatTopLogAlpha: where the log-a range ends, measured (car_paint relMAE studio/outdoor; on
+// the UV mesh: 0.157/0.096 at log a = -0.7, 0.157/0.088 at -1.5, 0.164/0.083 at -2.5, one round
+// lookup at alpha 0.187/0.096; on the exact sphere with the footprint constants above:
+// 0.1384/0.0744 at -1.5, 0.1401/0.0699 at -2, 0.1455/0.0665 at -2.5, table totals
+// 2.1629/2.1601/2.1621; at the earlier scale 2 / pixel 1, 0.1383/0.0852 at -0.7 and
+// 0.1366/0.0781 at -1.2).
+const float kCoatTopLogAlpha = -2.0f;
 vec3 coatLobeRadiance(vec3 R, float alpha, vec3 dRdx, vec3 dRdy) {
     float logAlpha = log(alpha);
     float top = kCoatTopLogAlpha;
@@ -244,7 +255,8 @@ vec3 coatLobeRadiance(vec3 R, float alpha, vec3 dRdx, vec3 dRdy) {
     vec3 sum = vec3(0.0f);
     // First node: the sharp lobe, one round read of the source over the lobe and the pixel's
     // mean footprint variance ((|dRdx|^2 + |dRdy|^2) / 2 / 24, as in reflectedLobeRadiance).
-    float sharpAlpha = sqrt(alpha * alpha + (dot(dRdx, dRdx) + dot(dRdy, dRdy)) / 48.0f);
+    float sharpAlpha =
+        sqrt(alpha * alpha + kPixelFootprint * (dot(dRdx, dRdx) + dot(dRdy, dRdy)) / 48.0f);
     vec3 radiancePrevious = equirectFootprintRadiance(R, kFootprintScale * sharpAlpha);
     int levels = int(uPrefilteredMaxLod + 0.5f);
     for (int k = 1; k <= levels; ++k) {
