@@ -163,8 +163,15 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     float cdd = dot(a * a, s2);
     // The small-slope picture fails for wide lobes (horizon, off-specular peak): against the
     // tracer, rough_aluminium (alpha 0.36) lost accuracy with the full NoV, so the narrowing
-    // fades out between perceptual roughness 0.3 and 0.5 (its studio relMAE 0.27 -> 0.22).
-    float q = mix(NoV, 1.0f, smoothstep(0.3f, 0.5f, sqrt(sqrt(alphaX * alphaY))));
+    // fades out between perceptual roughness 0.3 and 0.9. Measured on the exact sphere with
+    // the major axis below (table total of the 36 cells; the fade 0.3-0.5 had been chosen
+    // while that axis was rounding noise for isotropic lobes): 0.3-0.5 2.1601, 0.4-0.6
+    // 2.1204, 0.3-0.7 2.0849, 0.4-0.8 2.0643, 0.2-0.9 2.0683, 0.35-0.9 2.0655, 0.4-1 2.0825,
+    // 0.3-1 2.0669, 0.5-0.9 2.1014 (rough_aluminium studio 0.212 over its budget), no fade
+    // 2.2021; 0.3-0.9 2.0616: rough_aluminium studio/outdoor 0.194/0.141 -> 0.165/0.118,
+    // car_paint 0.140/0.070 -> 0.134/0.055, brushed_steel 0.396/0.090 -> 0.391/0.085, skin
+    // 0.040/0.027 -> 0.035/0.021, red_plastic 0.048/0.031 -> 0.047/0.027 against 0.3-0.5.
+    float q = mix(NoV, 1.0f, smoothstep(0.3f, 0.9f, sqrt(sqrt(alphaX * alphaY))));
     float cpp = dot(c * c, s2) * q * q;
     float cdp = dot(a * c, s2) * q;
     // The pixel's footprint: the tracer box-filters each pixel, so R sweeps dRdx, dRdy over it;
