@@ -261,7 +261,8 @@ vec3 coatLobeRadiance(vec3 R, float alpha, vec3 dRdx, vec3 dRdy) {
     float lower = logAlpha;     // where the last node's band starts
     vec3 sum = vec3(0.0f);
     // First node: the sharp lobe, one round read of the source over the lobe and the pixel's
-    // mean footprint variance ((|dRdx|^2 + |dRdy|^2) / 2 / 24, as in reflectedLobeRadiance).
+    // mean footprint variance (kPixelFootprint (|dRdx|^2 + |dRdy|^2) / 2 / 24, as in
+    // reflectedLobeRadiance).
     float sharpAlpha =
         sqrt(alpha * alpha + kPixelFootprint * (dot(dRdx, dRdx) + dot(dRdy, dRdy)) / 48.0f);
     vec3 radiancePrevious = equirectFootprintRadiance(R, kFootprintScale * sharpAlpha);
@@ -340,7 +341,7 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // irradiance along its centroid.
     vec4 dfgDiffuse = texture(uDfgLut, lutCoord(NoV, p.perceptualRoughness));
     // The near-diffuse lobes under a clearcoat: Burley/HK diffuse, sheen and multiple scattering.
-    // Metals have no diffuse lobe: PBR_NO_DIFFUSE (pbr.frag) makes this test a constant and
+    // Metals have no diffuse lobe: PBR_NO_DIFFUSE (surface_shading.glsl) makes this test a constant and
     // drops the three moment reads.
     vec3 broad = vec3(0.0f);
     if (maxComponent(p.diffuseColor) > 0.0f) {

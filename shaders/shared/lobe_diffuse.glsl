@@ -13,6 +13,8 @@ FN float Fd_Lambert() { return INV_PI; }
 // with F_D90 = 0.5 + 2 roughness LoH^2 (perceptual roughness). Not energy conserving: its
 // directional albedo exceeds 1 at grazing view on rough surfaces (measured in
 // tests/bsdf/energy_test.cpp), and that is Disney's model as published, kept on purpose.
+// diffuse_moments.glsl re-expands this lobe for the raster's moment maps: a change of F_D90
+// here must be made there too (DiffuseMoments.ExpansionIsBurleyOnSingleDirections checks it).
 FN float Fd_Burley(float NoV, float NoL, float LoH, float perceptualRoughness) {
     float fd90 = 0.5f + 2.0f * perceptualRoughness * LoH * LoH;
     float lightScatter = 1.0f + (fd90 - 1.0f) * pow5(1.0f - NoL);

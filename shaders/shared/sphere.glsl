@@ -1,6 +1,6 @@
-// sphere.glsl — the canonical unit sphere at the origin (ARCHITECTURE.md: radius 1), as both
-// renderers see it: the ray's hit and the shading frame there. The path tracer traces it
-// (src/trace/geometry.h) and the rasterizer ray-casts it per fragment
+// sphere.glsl — the canonical unit sphere at the origin (radius 1), as both renderers see it:
+// the ray's hit and the shading frame there. The path tracer traces it (src/trace/geometry.h)
+// and the rasterizer ray-casts it per fragment
 // (shaders/raster/sphere.frag), so both see the same silhouette, normals and tangents.
 #ifndef PBR_SHARED_SPHERE_GLSL
 #define PBR_SHARED_SPHERE_GLSL

@@ -30,7 +30,8 @@ DisplayPass::DisplayPass()
       emptyVao_(gl::createVertexArray()) {
     GLint maxSamples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    maxSamples_ = std::max(1, static_cast<int>(maxSamples));
+    // At most 32: the ray-cast sphere writes gl_SampleMask[0] (shaders/raster/sphere.frag).
+    maxSamples_ = std::clamp(static_cast<int>(maxSamples), 1, 32);
 }
 
 raster::FrameTargets DisplayPass::beginRaster(int width, int height, int samples) {

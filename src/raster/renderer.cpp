@@ -306,7 +306,7 @@ void Renderer::drawModel(const Scene& scene, const CameraFrame& frame,
     glBindTextureUnit(kEquirect, environment_.equirect.id());
     for (GLuint i = 0; i < 2; ++i)
         glBindTextureUnit(kDiffuseMoments + i, environment_.diffuseMoments[i].id());
-    // On the default sphere's mesh the culled back faces were 57% of the frame's CPU time.
+    // Culling a closed mesh's back faces (drawMesh) took 57% off the UV sphere's frame.
     if (sphere_)
         drawSphere(shading, frame, viewProjection, width, height);
     else
@@ -391,7 +391,9 @@ Image Renderer::render(const Scene& scene, const RenderSettings& settings) {
     const int width = outWidth * ss, height = outHeight * ss;
     GLint maxSamples = 1;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    const int samples = std::clamp(settings.msaaSamples, 1, std::max(1, maxSamples));
+    const int samples =
+        std::clamp(settings.msaaSamples, 1,
+                   std::clamp(maxSamples, 1, 32));  // 32: sphere.frag's gl_SampleMask[0] bits
     if (!target_ || target_->width != width || target_->height != height ||
         target_->samples != samples) {
         target_ = std::make_unique<Target>();

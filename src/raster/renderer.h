@@ -64,7 +64,7 @@ class Renderer {
     void setModel(const Mesh& mesh);
     // The built-in "sphere" as the exact unit sphere of shaders/shared/sphere.glsl, drawn as a
     // ray-cast impostor: a hull around its silhouette whose fragments intersect each MSAA
-    // sample's camera ray with the sphere (coverage, depth, and the tracer's shading frame).
+    // sample's camera ray with the sphere (coverage and the tracer's shading frame).
     void setSphere();
     // The model a Scene names: setSphere() for the built-in sphere (isAnalyticSphere), else
     // setModel(pbr::loadModel(nameOrPath)). Throws pbr::Error as loadModel does.

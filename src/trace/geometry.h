@@ -3,9 +3,7 @@
 // the two (no virtual call per ray); TraceGeometry holds one of them.
 #pragma once
 
-#include <cmath>
 #include <memory>
-#include <utility>
 
 #include <glm/glm.hpp>
 
@@ -37,9 +35,9 @@ struct SurfaceFrame {
     glm::vec3 tangent;          // +x of the BSDF frame (anisotropy axis), orthogonal to normal
 };
 
-// Radius-1 sphere at the origin (ARCHITECTURE.md), through the shared shaders/shared/sphere.glsl
-// (hit and frame; tangent along increasing equirect azimuth, dP/dphi ~ (-P.z, 0, P.x)), which
-// the rasterizer's sphere impostor evaluates too.
+// Radius-1 sphere at the origin (the canonical scene), through the shared
+// shaders/shared/sphere.glsl (hit and frame; tangent along increasing equirect azimuth, dP/dphi ~
+// (-P.z, 0, P.x)), which the rasterizer's sphere impostor evaluates too.
 struct SphereGeometry {
     // The tracer traces its camera rays one by one: the analytic test is cheaper than gathering
     // rays into packets.

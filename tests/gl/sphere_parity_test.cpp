@@ -1,5 +1,5 @@
 // Parity of shaders/shared/sphere.glsl: the unit sphere's hit and frame, which the path tracer
-// traces (src/trace/sphere_geometry.cpp) and the rasterizer's impostor ray-casts
+// traces (src/trace/geometry.h) and the rasterizer's impostor ray-casts
 // (shaders/raster/sphere.frag), evaluated for 128 x 128 random rays on the GPU (OSMesa) and in
 // C++ (src/core/shading.h).
 #include <cmath>

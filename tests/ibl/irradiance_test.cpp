@@ -91,7 +91,8 @@ Moments bruteForceMoments(const Image& env, glm::vec3 n) {
             if (c <= 0.0) continue;
             glm::dvec3 radiance = glm::dvec3(glm::vec3(env.at(x, y))) * (c * dOmega / M_PI);
             double fl = std::pow(1.0 - c, 5.0);
-            double lum = glm::dot(radiance, glm::dvec3(0.2126, 0.7152, 0.0722));
+            // The shared Rec. 709 weights, in float (the bake sums half-float texels).
+            double lum = static_cast<double>(shading::luminance(glm::vec3(radiance)));
             m.horizon += lum * fl;
             m.moment += lum * glm::dvec3(d);
             m.horizonMoment += lum * fl * glm::dvec3(d);

@@ -2,12 +2,15 @@
 // mesh (its glTF UV sphere, loaded by file path): the same image up to the mesh's facets, edges
 // antialiased by 4x MSAA, the background filling exactly what the sphere leaves uncovered, and
 // the hull's fallbacks (eye near or inside the sphere, an off-centre target, no MSAA).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include <gtest/gtest.h>
 
+#include "core/camera.h"
 #include "core/paths.h"
+#include "raster/sphere_impostor.h"
 #include "raster_test_util.h"
 
 namespace pbr::test {
@@ -148,6 +151,32 @@ TEST(SphereImpostor, HullHoldsTheSilhouetteFromAnyEye) {
             ASSERT_TRUE(std::isfinite(px.r) && std::isfinite(px.g) && std::isfinite(px.b));
         }
     }
+}
+
+// The impostor's affine camera rays (rayBase + x rayDx + y rayDy, GL window coordinates, y up)
+// are the camera's primaryRayDirection with py = h - y, at pixel centres and corners, for a
+// non-square view and an orbiting eye. Measured smallest cosine 0.99999976 (float rounding); the
+// bound 1 - 1e-6 still fails for half a pixel's offset (~4 mrad here, cosine 1 - 8e-6).
+TEST(SphereImpostor, CameraRaysAreTheCamerasPrimaryRays) {
+    OrbitCamera camera;
+    camera.azimuthDeg = 40.0f;
+    camera.elevationDeg = -25.0f;
+    camera.distance = 3.1f;
+    camera.target = glm::vec3(0.2f, -0.1f, 0.3f);
+    const int w = 96, h = 64;
+    const CameraFrame frame = cameraFrame(camera, w, h);
+    const raster::SphereImpostor s = raster::sphereImpostor(
+        frame, projectionMatrix(frame, 0.1f, 100.0f) * viewMatrix(frame), w, h);
+    float worst = 1.0f;
+    for (float y : {0.0f, 0.5f, 17.5f, 63.5f, 64.0f})
+        for (float x : {0.0f, 0.5f, 40.25f, 95.5f, 96.0f}) {
+            glm::vec3 affine = glm::normalize(s.rayBase + x * s.rayDx + y * s.rayDy);
+            glm::vec3 primary = primaryRayDirection(frame, x, float(h) - y, w, h);
+            worst = std::min(worst, glm::dot(affine, primary));
+            EXPECT_GT(glm::dot(affine, primary), 1.0f - 1e-6f) << x << ", " << y;
+        }
+    std::printf("smallest cosine between the impostor's and the camera's rays: %.9f\n",
+                static_cast<double>(worst));
 }
 
 }  // namespace
