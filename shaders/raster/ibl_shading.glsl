@@ -341,8 +341,8 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // irradiance along its centroid.
     vec4 dfgDiffuse = texture(uDfgLut, lutCoord(NoV, p.perceptualRoughness));
     // The near-diffuse lobes under a clearcoat: Burley/HK diffuse, sheen and multiple scattering.
-    // Metals have no diffuse lobe: PBR_NO_DIFFUSE (surface_shading.glsl) makes this test a constant and
-    // drops the three moment reads.
+    // Metals have no diffuse lobe: PBR_NO_DIFFUSE (surface_shading.glsl) makes this test a
+    // constant and drops the three moment reads.
     vec3 broad = vec3(0.0f);
     if (maxComponent(p.diffuseColor) > 0.0f) {
         DiffuseMoments moments = readDiffuseMoments(N, V);

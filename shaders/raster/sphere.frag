@@ -20,8 +20,8 @@ const int kMaxSamples = 32;
 uniform int uSampleCount;
 uniform vec2 uSamplePositions[kMaxSamples];
 // The discriminant below which no sample of a 2x2 quad can hit (sphere_impostor.cpp: the
-// distance of the quad centre's ray from the sphere's centre exceeds 1 by more than any ray of the quad can
-// differ from it).
+// distance of the quad centre's ray from the sphere's centre exceeds 1 by more than any ray of
+// the quad can differ from it).
 uniform float uQuadMissDiscriminant;
 
 vec3 cameraRay(vec2 window) { return normalize(uRayBase + window.x * uRayDx + window.y * uRayDy); }
