@@ -132,13 +132,13 @@ TEST_F(IblCache, RenderFromAHitIsBitIdenticalToAFreshOne) {
     Scene scene = defaultScene();
     scene.view.width = 96;
     scene.view.height = 96;
-    Mesh mesh = loadModel(scene.model);
+    // The default scene as users see it: its model by name (the built-in sphere is ray-cast).
     auto renderWith = [&](const ibl::IblCacheConfig& cache, ibl::CacheOutcome& outcome) {
         raster::Renderer renderer;
         renderer.setIblCache(cache);
         renderer.setEnvironment(env_);
         outcome = renderer.lastIblCacheOutcome();
-        renderer.setModel(mesh);
+        renderer.loadModel(scene.model);
         return renderer.render(scene);
     };
     ibl::CacheOutcome outcome{};
