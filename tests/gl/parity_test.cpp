@@ -5,8 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
+
+#include "float_pass.h"
 
 #include "core/rng.h"
 #include "core/shading.h"
@@ -139,40 +143,16 @@ Outputs evaluateGpu(const Inputs& in) {
     std::vector<gl::Texture> inputs;
     program.use();
     for (int i = 0; i < 6; ++i) {
-        inputs.push_back(gl::createTexture(GL_TEXTURE_2D));
-        glTextureStorage2D(inputs.back().id(), 1, GL_RGBA32F, kSize, kSize);
-        glTextureSubImage2D(inputs.back().id(), 0, 0, 0, kSize, kSize, GL_RGBA, GL_FLOAT,
-                            in.texture[i].data());
+        inputs.push_back(uploadFloatTexture(in.texture[i], kSize));
         glBindTextureUnit(static_cast<GLuint>(i + 1), inputs.back().id());
         program.set(("uInput[" + std::to_string(i) + "]").c_str(), i + 1);
     }
     glBindTextureUnit(0, ms.id());
     program.set("uMsTable", 0);
-    std::vector<gl::Texture> targets;
-    gl::Framebuffer fbo = gl::createFramebuffer();
-    GLenum buffers[4];
-    for (int i = 0; i < 4; ++i) {
-        targets.push_back(gl::createTexture(GL_TEXTURE_2D));
-        glTextureStorage2D(targets.back().id(), 1, GL_RGBA32F, kSize, kSize);
-        glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i),
-                                  targets.back().id(), 0);
-        buffers[i] = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
-    }
-    glNamedFramebufferDrawBuffers(fbo.id(), 4, buffers);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
-    gl::checkFramebuffer("the parity targets");
-    gl::VertexArray vao = gl::createVertexArray();
-    glBindVertexArray(vao.id());
-    glViewport(0, 0, kSize, kSize);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    std::vector<std::vector<glm::vec4>> targets =
+        drawToFloatTargets(kSize, 4, "the parity targets");
     Outputs out;
-    for (int i = 0; i < 4; ++i) {
-        out.target[i].resize(kSize * kSize);
-        glGetTextureImage(targets[static_cast<size_t>(i)].id(), 0, GL_RGBA, GL_FLOAT,
-                          static_cast<GLsizei>(out.target[i].size() * sizeof(glm::vec4)),
-                          out.target[i].data());
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    for (int i = 0; i < 4; ++i) out.target[i] = std::move(targets[static_cast<size_t>(i)]);
     return out;
 }
 

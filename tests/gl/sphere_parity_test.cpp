@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "float_pass.h"
+
 #include "core/rng.h"
 #include "core/shading.h"
 #include "gl/context.h"
@@ -41,40 +43,13 @@ TEST(Parity, SphereHitAndFrameAgreeOnGpuAndCpu) {
     gl::Program program({{GL_VERTEX_SHADER, "ibl/fullscreen.vert"},
                          {GL_FRAGMENT_SHADER, PBR_TEST_SPHERE_PARITY_FRAG}});
     program.use();
-    gl::Texture inputs[2] = {gl::createTexture(GL_TEXTURE_2D), gl::createTexture(GL_TEXTURE_2D)};
-    const std::vector<glm::vec4>* data[2] = {&origins, &directions};
-    for (int i = 0; i < 2; ++i) {
-        glTextureStorage2D(inputs[i].id(), 1, GL_RGBA32F, kSize, kSize);
-        glTextureSubImage2D(inputs[i].id(), 0, 0, 0, kSize, kSize, GL_RGBA, GL_FLOAT,
-                            data[i]->data());
-        glBindTextureUnit(static_cast<GLuint>(i), inputs[i].id());
-    }
+    gl::Texture inputs[2] = {uploadFloatTexture(origins, kSize),
+                             uploadFloatTexture(directions, kSize)};
+    for (int i = 0; i < 2; ++i) glBindTextureUnit(static_cast<GLuint>(i), inputs[i].id());
     program.set("uOrigin", 0);
     program.set("uDirection", 1);
-    gl::Framebuffer fbo = gl::createFramebuffer();
-    std::vector<gl::Texture> targets;
-    GLenum buffers[4];
-    for (int i = 0; i < 4; ++i) {
-        targets.push_back(gl::createTexture(GL_TEXTURE_2D));
-        glTextureStorage2D(targets.back().id(), 1, GL_RGBA32F, kSize, kSize);
-        glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i),
-                                  targets.back().id(), 0);
-        buffers[i] = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
-    }
-    glNamedFramebufferDrawBuffers(fbo.id(), 4, buffers);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
-    gl::checkFramebuffer("the sphere parity targets");
-    gl::VertexArray vao = gl::createVertexArray();
-    glBindVertexArray(vao.id());
-    glViewport(0, 0, kSize, kSize);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    std::vector<glm::vec4> gpu[4];
-    for (int i = 0; i < 4; ++i) {
-        gpu[i].resize(origins.size());
-        glGetTextureImage(targets[static_cast<size_t>(i)].id(), 0, GL_RGBA, GL_FLOAT,
-                          static_cast<GLsizei>(gpu[i].size() * sizeof(glm::vec4)), gpu[i].data());
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    const std::vector<std::vector<glm::vec4>> gpu =
+        drawToFloatTargets(kSize, 4, "the sphere parity targets");
 
     int hits = 0, hitMismatches = 0, compared = 0;
     double worstT = 0.0, worstFrame = 0.0;
