@@ -16,9 +16,10 @@
 namespace pbr::test {
 namespace {
 
-// E(n) / pi = (1 / pi) sum L(w) max(n.w, 0) dOmega over the equirect's texels.
-glm::vec3 bruteForceIrradiance(const Image& env, glm::vec3 n) {
-    glm::dvec3 sum(0.0);
+// Calls visit(d, c, L dOmega) for every texel of the equirect whose direction d lies above the
+// plane of n (c = n.d > 0): the exact texel sums the brute-force references below are made of.
+template <class Visit>
+void forEachTexelAbove(const Image& env, glm::vec3 n, Visit visit) {
     for (int y = 0; y < env.height; ++y) {
         float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(env.height);
         double dOmega = static_cast<double>(shading::equirectSolidAngleDensity(v)) /
@@ -27,9 +28,15 @@ glm::vec3 bruteForceIrradiance(const Image& env, glm::vec3 n) {
             float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(env.width);
             glm::vec3 d = shading::equirectDirectionFromUv(glm::vec2(u, v));
             double c = static_cast<double>(glm::dot(n, d));
-            if (c > 0.0) sum += glm::dvec3(glm::vec3(env.at(x, y))) * (c * dOmega);
+            if (c > 0.0) visit(d, c, glm::dvec3(glm::vec3(env.at(x, y))) * dOmega);
         }
     }
+}
+
+// E(n) / pi = (1 / pi) sum L(w) max(n.w, 0) dOmega over the equirect's texels.
+glm::vec3 bruteForceIrradiance(const Image& env, glm::vec3 n) {
+    glm::dvec3 sum(0.0);
+    forEachTexelAbove(env, n, [&](glm::vec3, double c, glm::dvec3 flux) { sum += flux * c; });
     return glm::vec3(sum / M_PI);
 }
 
@@ -37,11 +44,10 @@ glm::vec3 bruteForceIrradiance(const Image& env, glm::vec3 n) {
 const glm::vec3 kFaceNormals[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                    {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
 
-glm::vec3 faceCentre(const Image& face) {
+glm::vec4 faceCentre(const Image& face) {
     // The four texels around the centre of an even-sized face.
     int h = face.width / 2;
-    return 0.25f *
-           glm::vec3(face.at(h - 1, h - 1) + face.at(h, h - 1) + face.at(h - 1, h) + face.at(h, h));
+    return 0.25f * (face.at(h - 1, h - 1) + face.at(h, h - 1) + face.at(h - 1, h) + face.at(h, h));
 }
 
 float relativeError(glm::vec3 a, glm::vec3 b) {
@@ -57,7 +63,7 @@ TEST(Irradiance, GpuCubeMatchesBruteForce) {
         ibl::EnvironmentMaps maps = baker.bake(env, settings);
         float worst = 0.0f;
         for (int face = 0; face < 6; ++face) {
-            glm::vec3 gpu = faceCentre(ibl::readCubeFace(maps.irradiance.id(), face, 0));
+            glm::vec3 gpu(faceCentre(ibl::readCubeFace(maps.irradiance.id(), face, 0)));
             glm::vec3 ref = bruteForceIrradiance(env, kFaceNormals[face]);
             float e = relativeError(gpu, ref);
             std::printf("%s face %d gpu %.4f %.4f %.4f ref %.4f %.4f %.4f rel %.4f\n", name, face,
@@ -80,30 +86,16 @@ struct Moments {
 };
 Moments bruteForceMoments(const Image& env, glm::vec3 n) {
     Moments m;
-    for (int y = 0; y < env.height; ++y) {
-        float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(env.height);
-        double dOmega = static_cast<double>(shading::equirectSolidAngleDensity(v)) /
-                        (static_cast<double>(env.width) * env.height);
-        for (int x = 0; x < env.width; ++x) {
-            float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(env.width);
-            glm::vec3 d = shading::equirectDirectionFromUv(glm::vec2(u, v));
-            double c = static_cast<double>(glm::dot(n, d));
-            if (c <= 0.0) continue;
-            glm::dvec3 radiance = glm::dvec3(glm::vec3(env.at(x, y))) * (c * dOmega / M_PI);
-            double fl = std::pow(1.0 - c, 5.0);
-            // The shared Rec. 709 weights, in float (the bake sums half-float texels).
-            double lum = static_cast<double>(shading::luminance(glm::vec3(radiance)));
-            m.horizon += lum * fl;
-            m.moment += lum * glm::dvec3(d);
-            m.horizonMoment += lum * fl * glm::dvec3(d);
-        }
-    }
+    forEachTexelAbove(env, n, [&](glm::vec3 d, double c, glm::dvec3 flux) {
+        glm::dvec3 radiance = flux * (c / M_PI);
+        double fl = std::pow(1.0 - c, 5.0);
+        // The shared Rec. 709 weights, in float (the bake sums half-float texels).
+        double lum = static_cast<double>(shading::luminance(glm::vec3(radiance)));
+        m.horizon += lum * fl;
+        m.moment += lum * glm::dvec3(d);
+        m.horizonMoment += lum * fl * glm::dvec3(d);
+    });
     return m;
-}
-
-glm::vec4 faceCentre4(const Image& face) {
-    int h = face.width / 2;
-    return 0.25f * (face.at(h - 1, h - 1) + face.at(h, h - 1) + face.at(h - 1, h) + face.at(h, h));
 }
 
 // The moment cubes against the brute force, relative to the irradiance's luminance at the same
@@ -119,8 +111,8 @@ TEST(Irradiance, DiffuseMomentsMatchBruteForce) {
             glm::vec3 e0 = bruteForceIrradiance(env, kFaceNormals[face]);
             float scale = std::max(shading::luminance(e0), 1e-6f);
             Moments ref = bruteForceMoments(env, kFaceNormals[face]);
-            glm::vec4 m0 = faceCentre4(ibl::readCubeFace(maps.diffuseMoments[0].id(), face, 0));
-            glm::vec4 mF = faceCentre4(ibl::readCubeFace(maps.diffuseMoments[1].id(), face, 0));
+            glm::vec4 m0 = faceCentre(ibl::readCubeFace(maps.diffuseMoments[0].id(), face, 0));
+            glm::vec4 mF = faceCentre(ibl::readCubeFace(maps.diffuseMoments[1].id(), face, 0));
             float eHorizon = std::abs(m0.w - static_cast<float>(ref.horizon)) / scale;
             float eMoment = glm::length(glm::vec3(m0) - glm::vec3(ref.moment)) / scale;
             float eHorizonMoment =
