@@ -203,12 +203,14 @@ void App::pollLoads(bool block) {
         else
             model = modelJob_.poll();
         if (model) {
-            if (isAnalyticSphere(model->name))
+            if (isAnalyticSphere(model->name)) {
                 renderer_->setSphere();
-            else
+                bounds_ = Bounds{};  // the unit sphere at the origin
+            } else {
                 renderer_->setModel(model->mesh);
+                bounds_ = boundingSphere(model->mesh);
+            }
             traceGeometry_ = model->traceGeometry;
-            bounds_ = boundingSphere(model->mesh);
             modelName_ = model->name;
             ++inputsVersion_;
             state_.scene.model = model->name;

@@ -18,12 +18,14 @@ std::future<LoadedModel> loadModelAsync(const std::string& nameOrPath) {
     return std::async(std::launch::async, [nameOrPath]() {
         LoadedModel loaded;
         loaded.name = nameOrPath;
-        loaded.mesh = loadModel(nameOrPath);
         // The built-in sphere is traced exactly (as ProgressiveTracer::reset(Scene) does) and
-        // ray-cast by the rasterizer (Renderer::setSphere); its mesh only gives the bounds.
-        loaded.traceGeometry = isAnalyticSphere(nameOrPath)
-                                   ? trace::TraceGeometry::makeSphere()
-                                   : trace::TraceGeometry::makeMesh(loaded.mesh);
+        // ray-cast by the rasterizer (Renderer::setSphere): it loads no mesh.
+        if (isAnalyticSphere(nameOrPath)) {
+            loaded.traceGeometry = trace::TraceGeometry::makeSphere();
+        } else {
+            loaded.mesh = loadModel(nameOrPath);
+            loaded.traceGeometry = trace::TraceGeometry::makeMesh(loaded.mesh);
+        }
         return loaded;
     });
 }

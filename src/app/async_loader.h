@@ -23,7 +23,7 @@ struct LoadedEnvironment {
 
 struct LoadedModel {
     std::string name;
-    Mesh mesh;
+    Mesh mesh;  // empty for the built-in sphere (isAnalyticSphere)
     std::shared_ptr<const trace::TraceGeometry> traceGeometry;
 };
 
