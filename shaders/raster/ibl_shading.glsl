@@ -39,9 +39,12 @@ vec3 envDirection(vec3 d) { return rotateY(d, -uEnvRotation); }
 // prefilterLevelRoughness): levels crowd toward the mirror, where the lobe changes fastest, so
 // a roughness between two levels blends two similar lobes (with a linear spacing, roughness 0.03
 // read 16% of the roughness-0.2 level and leaked light into dark reflections).
+float prefilteredLod(float perceptualRoughness) {
+    return sqrt(saturate(perceptualRoughness)) * uPrefilteredMaxLod;
+}
+// d need not be unit: a cube lookup divides by its major axis.
 vec3 prefilteredRadiance(vec3 d, float perceptualRoughness) {
-    float lod = sqrt(saturate(perceptualRoughness)) * uPrefilteredMaxLod;
-    return textureLod(uPrefiltered, envDirection(d), lod).rgb;
+    return textureLod(uPrefiltered, envDirection(d), prefilteredLod(perceptualRoughness)).rgb;
 }
 
 // Footprint and source of the sharp lobes. textureGrad over `width` picks the mip whose texel is
@@ -207,22 +210,31 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     // so an elongated lobe over a small light is a streak, not a row of dots.
     int n = int(clamp(ceil(1.5f * spread / max(minorAlpha, 1e-4f)), 2.0f, float(kMaxLobeTaps)));
     float fn = float(n);
-    float w = spread * sqrt(3.0f * (fn - 1.0f) / (fn + 1.0f));
+    // At most 1.4 (tan 5.8): a tap at |x| >= pi / 2 would wrap round to the lobe's far side
+    // (only nearly one-dimensional lobes of alpha ~ 1 reach this).
+    float w = min(spread * sqrt(3.0f * (fn - 1.0f) / (fn + 1.0f)), 1.4f);
     // The taps' source is chosen once per fragment: one loop in the common case.
     float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, minorAlpha);
+    // Tap i is along R + tan(-w + i step) axis; the tangents by the addition formula
+    // tan(x + step) = (tan x + tan step) / (1 - tan x tan step): two tan() per fragment instead
+    // of one per tap (-3.6% of the 720p sphere frame's CPU time on llvmpipe; the reference
+    // table unchanged to 1e-4).
+    float tanStep = tan(2.0f * w / (fn - 1.0f));
     vec3 sharp = vec3(0.0f), wide = vec3(0.0f);
     if (t < 1.0f) {
+        float tanX = -tan(w);
         for (int i = 0; i < n; ++i) {
-            float x = -w + 2.0f * w * float(i) / (fn - 1.0f);
-            sharp += equirectFootprintRadiance(normalize(R + tan(x) * axis),
+            sharp += equirectFootprintRadiance(normalize(R + tanX * axis),
                                                kFootprintScale * minorAlpha);
+            tanX = (tanX + tanStep) / (1.0f - tanX * tanStep);
         }
     }
     if (t > 0.0f) {
-        float minorRoughness = sqrt(minorAlpha);
+        float lod = prefilteredLod(sqrt(minorAlpha));
+        float tanX = -tan(w);
         for (int i = 0; i < n; ++i) {
-            float x = -w + 2.0f * w * float(i) / (fn - 1.0f);
-            wide += prefilteredRadiance(normalize(R + tan(x) * axis), minorRoughness);
+            wide += textureLod(uPrefiltered, envDirection(R + tanX * axis), lod).rgb;
+            tanX = (tanX + tanStep) / (1.0f - tanX * tanStep);
         }
     }
     return mix(sharp, wide, t) / fn;

@@ -2,9 +2,11 @@
 // the silhouette (raster/sphere.vert) intersects the camera rays of its pixel with the exact
 // sphere the path tracer traces (the shared sphere.glsl: hit, normal, tangent, bitangent), so
 // both renderers see the same silhouette and frame; the shading is the meshes' (shadeSurface).
-// The coverage of each MSAA sample is its own ray's hit (gl_SampleMask); the hull is convex and
-// drawn alone, so each sample is written at most once and no depth is tested: the renderer
-// composites the background behind the resolved coverage.
+// The coverage of each sample of the MSAA pattern is its own ray's hit, and the pixel is written
+// once, as the box resolve of those samples would give it: the shading (once per pixel, as MSAA
+// shades) times the covered fraction, alpha = that fraction. The hull is convex and drawn
+// alone, so each pixel is written at most once and no depth is tested: the renderer composites
+// the background behind the coverage.
 #include "surface_shading.glsl"
 #include "../shared/sphere.glsl"
 
@@ -14,8 +16,8 @@
 uniform vec3 uRayBase;
 uniform vec3 uRayDx;
 uniform vec3 uRayDy;
-// The framebuffer's samples (glGetMultisamplefv positions in [0, 1)^2 of the pixel; one sample
-// at the centre without MSAA). At most 32: gl_SampleMask[0]'s bits.
+// The multisampled target's samples (glGetMultisamplefv positions in [0, 1)^2 of the pixel; one
+// sample at the centre without MSAA). At most 32 (SamplePattern in src/raster/renderer.h).
 const int kMaxSamples = 32;
 uniform int uSampleCount;
 uniform vec2 uSamplePositions[kMaxSamples];
@@ -37,13 +39,11 @@ void main() {
     // (sphereHit: sphereIntersect's test without its root and division, 2.5% of the frame's CPU
     // time at 720p).
     vec2 pixel = floor(gl_FragCoord.xy);
-    int mask = 0;
     int covered = 0;
     vec2 coveredSum = vec2(0.0f);
     for (int i = 0; i < uSampleCount; ++i) {
         vec2 position = pixel + uSamplePositions[i];
         if (sphereHit(uEye, cameraRay(position))) {
-            mask |= 1 << i;
             covered += 1;
             coveredSum += position;
         }
@@ -70,10 +70,8 @@ void main() {
         N = -N;
         B = -B;
     }
-    fragColor = shadeSurface(N, f.tangent, B, V);
-
-    gl_SampleMask[0] = mask;
-    // Without MSAA gl_SampleMask is ignored: an uncovered fragment is discarded instead (after
-    // the shading, whose derivatives its neighbours needed).
-    if (mask == 0) discard;
+    // Radiance premultiplied by coverage, alpha = coverage (shadeSurface's alpha is 1).
+    fragColor = shadeSurface(N, f.tangent, B, V) * (float(covered) / float(uSampleCount));
+    // After the shading, whose derivatives its neighbours needed.
+    if (covered == 0) discard;
 }

@@ -50,8 +50,8 @@ BsdfParams specializedParams(BsdfParams p) {
     return p;
 }
 
-// The surface's radiance toward V; alpha 1 (coverage; the MSAA resolve turns it into the covered
-// fraction of each pixel).
+// The surface's radiance toward V; alpha 1 (coverage: the MSAA resolve, or the sphere impostor's
+// own sample count, turns it into the covered fraction of each pixel).
 vec4 shadeSurface(vec3 N, vec3 T, vec3 B, vec3 V) {
     return vec4(shadeIbl(specializedParams(uParams), N, T, B, V, uClearcoatGloss), 1.0f);
 }

@@ -30,8 +30,8 @@ DisplayPass::DisplayPass()
       emptyVao_(gl::createVertexArray()) {
     GLint maxSamples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    // At most 32: the ray-cast sphere writes gl_SampleMask[0] (shaders/raster/sphere.frag).
-    maxSamples_ = std::clamp(static_cast<int>(maxSamples), 1, 32);
+    // At most the ray-cast sphere's coverage pattern (raster::SamplePattern).
+    maxSamples_ = std::clamp(static_cast<int>(maxSamples), 1, raster::SamplePattern::kMaxSamples);
 }
 
 raster::FrameTargets DisplayPass::beginRaster(int width, int height, int samples) {

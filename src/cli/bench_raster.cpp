@@ -46,6 +46,7 @@ struct BenchOptions {
     int runs = 5;
     int frames = 20;
     bool stagesOnly = false;  // --stages: only the IBL stage table (no cold start, no frames)
+    bool framesOnly = false;  // --frames-only: only the frame rows (one bake, no cold start)
 };
 
 // The 1-minute load average: the figures below are wall times on a shared machine.
@@ -177,9 +178,10 @@ void run(const BenchOptions& o) {
                 loadLine().c_str());
 
     std::vector<double> cold, first;
-    double coldMedian = o.stagesOnly ? 0.0 : coldStartMs(o, cold);
-    std::string coldStages = o.stagesOnly ? std::string() : coldStartStages(o);
-    double firstMedian = o.stagesOnly ? 0.0 : coldStartMs(o, first, kNoCaches);
+    const bool coldStarts = !o.stagesOnly && !o.framesOnly;
+    double coldMedian = coldStarts ? coldStartMs(o, cold) : 0.0;
+    std::string coldStages = coldStarts ? coldStartStages(o) : std::string();
+    double firstMedian = coldStarts ? coldStartMs(o, first, kNoCaches) : 0.0;
 
     Scene scene = defaultScene();
     // The issue times the precompute on a 1k x 512 map; the shipped maps are 512 x 256, so the
@@ -209,7 +211,8 @@ void run(const BenchOptions& o) {
     baker.bake(env, {}, &timings);
     double firstBakeMs = msSince(start);
     BakeStages stages;
-    for (int i = 0; i < o.runs; ++i) {
+    const int bakeRuns = o.framesOnly ? 1 : o.runs;
+    for (int i = 0; i < bakeRuns; ++i) {
         start = Clock::now();
         ibl::EnvironmentMaps maps = baker.bake(env, {}, &timings);
         stages.add(timings, msSince(start));
@@ -226,7 +229,7 @@ void run(const BenchOptions& o) {
     glFinish();
     double constructMs = msSince(start);
     std::vector<double> bake;
-    for (int i = 0; i < o.runs; ++i) {
+    for (int i = 0; i < bakeRuns; ++i) {
         start = Clock::now();
         renderer.setEnvironment(env);
         glFinish();
@@ -288,33 +291,44 @@ void run(const BenchOptions& o) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
     std::printf("\n| measurement | median | target | runs |\n|---|---|---|---|\n");
-    std::printf(
-        "| cold start `pbrview render --size 512x512` (process to PNG), IBL + Mesa shader "
-        "caches warm | %.0f ms | <= 500 ms | %d |\n",
-        coldMedian, o.runs);
-    std::printf(
-        "| first run on a machine: the same with both caches off (PBRVIEW_NO_CACHE=1 "
-        "MESA_SHADER_CACHE_DISABLE=true) | %.0f ms | - | %d |\n",
-        firstMedian, o.runs);
-    std::printf(
-        "| IBL precompute, %dx%d environment (cube, prefilter, irradiance) | %.0f ms | <= "
-        "200 ms | %d |\n",
-        env.width, env.height, median(bake), o.runs);
-    std::printf(
-        "| Renderer construction (LUT upload; shading programs are built on first draw) | %.0f ms "
-        "| - | 1 |\n",
-        constructMs);
+    if (coldStarts) {
+        std::printf(
+            "| cold start `pbrview render --size 512x512` (process to PNG), IBL + Mesa shader "
+            "caches warm | %.0f ms | <= 500 ms | %d |\n",
+            coldMedian, o.runs);
+        std::printf(
+            "| first run on a machine: the same with both caches off (PBRVIEW_NO_CACHE=1 "
+            "MESA_SHADER_CACHE_DISABLE=true) | %.0f ms | - | %d |\n",
+            firstMedian, o.runs);
+    }
+    if (!o.framesOnly) {
+        std::printf(
+            "| IBL precompute, %dx%d environment (cube, prefilter, irradiance) | %.0f ms | <= "
+            "200 ms | %d |\n",
+            env.width, env.height, median(bake), o.runs);
+        std::printf(
+            "| Renderer construction (LUT upload; shading programs are built on first draw) | %.0f "
+            "ms "
+            "| - | 1 |\n",
+            constructMs);
+    }
     const char* const rowNames[kModels] = {
-        "sphere (ray-cast)", "the sphere's UV mesh (sphere.gltf by path)", "shaderball (mesh)"};
+        "sphere (ray-cast, its 4 samples' coverage written at 1 sample per pixel)",
+        "the sphere's UV mesh (sphere.gltf by path; 4x MSAA + resolve)",
+        "shaderball (mesh; 4x MSAA + resolve)"};
     for (int m = 0; m < kModels; ++m)
         std::printf(
-            "| frame: draw() at %dx%d, 4x MSAA (resolve included), %s | %.1f ms (CPU %.1f ms) | %s "
+            "| frame: draw() at %dx%d, 4 samples per pixel, background included, %s | %.1f ms (CPU "
+            "%.1f ms) | %s "
             "| %d |\n",
             width, height, rowNames[m], median(frames[m]), median(framesCpu[m]),
             m == 0 ? "<= 33 ms" : "-", o.frames);
 
-    std::printf("\ncold start (caches warm), one run with --stage-times:%s\n", coldStages.c_str());
-    printStages(stages, env, contextMs, bakerMs, firstBakeMs, gpuLutMs);
+    if (coldStarts) {
+        std::printf("\ncold start (caches warm), one run with --stage-times:%s\n",
+                    coldStages.c_str());
+        printStages(stages, env, contextMs, bakerMs, firstBakeMs, gpuLutMs);
+    }
     std::printf("%s (end)\n", loadLine().c_str());
 }
 
@@ -332,6 +346,8 @@ void setup(CLI::App& bench) {
         ->check(CLI::Range(1, 10000));
     cmd->add_flag("--stages", options->stagesOnly,
                   "only the IBL precompute's per-stage table (no cold start, no frames)");
+    cmd->add_flag("--frames-only", options->framesOnly,
+                  "only the 1280x720 frame rows (one untimed bake, no cold start)");
     cmd->callback([options] { run(*options); });
 }
 

@@ -129,9 +129,9 @@ const gl::Program& Renderer::backgroundProgram(BackgroundKind kind) const {
     const int mode = static_cast<int>(kind);
     auto it = backgroundVariants_.find(mode);
     if (it != backgroundVariants_.end()) return it->second;
-    gl::Program program(
-        {{GL_VERTEX_SHADER, "ibl/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "raster/background.frag"}},
-        {"BACKGROUND_MODE " + std::to_string(mode)});
+    gl::Program program({{GL_VERTEX_SHADER, "raster/background.vert"},
+                         {GL_FRAGMENT_SHADER, "raster/background.frag"}},
+                        {"BACKGROUND_MODE " + std::to_string(mode)});
     // Texture units are fixed per program: bound once here, not in every draw().
     program.use();
     program.set("uEquirect", static_cast<int>(kEquirect));
@@ -249,21 +249,34 @@ void Renderer::draw(const Scene& scene, const FrameTargets& targets, int width, 
     glm::mat4 viewProjection = projectionMatrix(frame, zNear, zFar) * viewMatrix(frame);
 
     glBindFramebuffer(GL_FRAMEBUFFER, targets.multisampled);
-    // Back faces of a closed mesh are hidden from an eye outside it; with the bounding sphere
-    // wholly in front of the near plane (zNear not clamped) no clipping opens the mesh.
-    drawModel(scene, frame, viewProjection, closed_ && nearestDistance >= zNear, width, height);
-    // The resolve averages the samples: radiance box-filtered, alpha = covered fraction.
-    glBlitNamedFramebuffer(targets.multisampled, targets.resolved, 0, 0, width, height, 0, 0, width,
-                           height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, targets.resolved);
+    if (sphere_) {
+        // The impostor computes each sample's coverage itself and shades once per pixel, as MSAA
+        // does, so it writes the resolved pixel directly: its shading times the covered fraction
+        // of the multisampled target's samples. The box resolve of those samples gave the same
+        // (up to float rounding), at the cost of a per-sample write, clear and blit (~25 ms CPU
+        // of the 720p frame on llvmpipe, README).
+        const SamplePattern pattern = boundSamplePattern();
+        glBindFramebuffer(GL_FRAMEBUFFER, targets.resolved);
+        drawModel(scene, frame, viewProjection, false, width, height, &pattern);
+    } else {
+        // Back faces of a closed mesh are hidden from an eye outside it; with the bounding
+        // sphere wholly in front of the near plane (zNear not clamped) no clipping opens the
+        // mesh.
+        drawModel(scene, frame, viewProjection, closed_ && nearestDistance >= zNear, width, height,
+                  nullptr);
+        // The resolve averages the samples: radiance box-filtered, alpha = covered fraction.
+        glBlitNamedFramebuffer(targets.multisampled, targets.resolved, 0, 0, width, height, 0, 0,
+                               width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, targets.resolved);
+    }
     if (scene.view.background.kind != BackgroundKind::Transparent)
         drawBackground(scene, frame, viewProjection, width, height);
     glBindVertexArray(0);
 }
 
 void Renderer::drawModel(const Scene& scene, const CameraFrame& frame,
-                         const glm::mat4& viewProjection, bool cullBackFaces, int width,
-                         int height) const {
+                         const glm::mat4& viewProjection, bool cullBackFaces, int width, int height,
+                         const SamplePattern* spherePattern) const {
     glViewport(0, 0, width, height);
     glDisable(GL_BLEND);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
@@ -273,9 +286,9 @@ void Renderer::drawModel(const Scene& scene, const CameraFrame& frame,
     glScissor(0, 0, width, height);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     GLbitfield clear = GL_COLOR_BUFFER_BIT;
-    // The sphere impostor is one convex hull whose fragments write each covered sample once
+    // The sphere impostor is one convex hull whose fragments write each covered pixel once
     // (sphere.frag discards the uncovered ones): it needs no depth test, so no depth clear or
-    // per-sample depth writes. A mesh hides its own far side by depth.
+    // depth writes. A mesh hides its own far side by depth.
     if (!sphere_) {
         glClearDepth(1.0);
         clear |= GL_DEPTH_BUFFER_BIT;
@@ -308,7 +321,7 @@ void Renderer::drawModel(const Scene& scene, const CameraFrame& frame,
         glBindTextureUnit(kDiffuseMoments + i, environment_.diffuseMoments[i].id());
     // Culling a closed mesh's back faces (drawMesh) took 57% off the UV sphere's frame.
     if (sphere_)
-        drawSphere(shading, frame, viewProjection, width, height);
+        drawSphere(shading, *spherePattern, frame, viewProjection, width, height);
     else
         drawMesh(cullBackFaces);
     glDisable(GL_DEPTH_TEST);
@@ -339,8 +352,14 @@ void Renderer::drawBackground(const Scene& scene, const CameraFrame& frame,
     background.set("uEye", frame.eye);
     glBindTextureUnit(kPrefiltered, environment_.prefiltered.id());
     glBindTextureUnit(kEquirect, environment_.equirect.id());
+    // Behind the sphere only where its coverage is not whole: the background under the pixels
+    // it covers entirely was a third of this pass at the default view.
+    const BackgroundCover cover =
+        sphere_ ? backgroundCover(frame, viewProjection, width, height) : wholeViewportCover();
+    glUniform2fv(background.location("uCover"), cover.vertexCount, &cover.vertices[0].x);
+    glDisable(GL_CULL_FACE);
     glBindVertexArray(emptyVao_.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDrawArrays(GL_TRIANGLES, 0, cover.vertexCount);
     glDisable(GL_BLEND);
 }
 
@@ -357,26 +376,28 @@ void Renderer::drawMesh(bool cullBackFaces) const {
     glDisable(GL_CULL_FACE);
 }
 
-void Renderer::drawSphere(const gl::Program& shading, const CameraFrame& frame,
-                          const glm::mat4& viewProjection, int width, int height) const {
+SamplePattern boundSamplePattern() {
+    SamplePattern pattern;
+    GLint samples = 0;
+    glGetIntegerv(GL_SAMPLES, &samples);
+    pattern.count = std::clamp(samples, 1, SamplePattern::kMaxSamples);
+    if (pattern.count > 1)
+        for (int i = 0; i < pattern.count; ++i)
+            glGetMultisamplefv(GL_SAMPLE_POSITION, static_cast<GLuint>(i), &pattern.positions[i].x);
+    return pattern;
+}
+
+void Renderer::drawSphere(const gl::Program& shading, const SamplePattern& pattern,
+                          const CameraFrame& frame, const glm::mat4& viewProjection, int width,
+                          int height) const {
     const SphereImpostor impostor = sphereImpostor(frame, viewProjection, width, height);
     glUniform4fv(shading.location("uHullCorners"), 4, &impostor.hullCorners[0].x);
     shading.set("uRayBase", impostor.rayBase);
     shading.set("uRayDx", impostor.rayDx);
     shading.set("uRayDy", impostor.rayDy);
     shading.set("uQuadMissDiscriminant", impostor.quadMissDiscriminant);
-    // The bound framebuffer's own sample positions (the GUI's window or render()'s target), so
-    // that each sample's coverage is the ray through it; one sample at the centre without MSAA.
-    constexpr int kMaxSamples = 32;  // sphere.frag: the bits of gl_SampleMask[0]
-    GLint samples = 0;
-    glGetIntegerv(GL_SAMPLES, &samples);
-    samples = std::clamp(samples, 1, kMaxSamples);
-    float positions[2 * kMaxSamples] = {0.5f, 0.5f};
-    if (samples > 1)
-        for (int i = 0; i < samples; ++i)
-            glGetMultisamplefv(GL_SAMPLE_POSITION, static_cast<GLuint>(i), &positions[2 * i]);
-    shading.set("uSampleCount", samples);
-    glUniform2fv(shading.location("uSamplePositions"), samples, positions);
+    shading.set("uSampleCount", pattern.count);
+    glUniform2fv(shading.location("uSamplePositions"), pattern.count, &pattern.positions[0].x);
     glDisable(GL_CULL_FACE);
     glBindVertexArray(emptyVao_.id());
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
@@ -392,8 +413,7 @@ Image Renderer::render(const Scene& scene, const RenderSettings& settings) {
     GLint maxSamples = 1;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     const int samples =
-        std::clamp(settings.msaaSamples, 1,
-                   std::clamp(maxSamples, 1, 32));  // 32: sphere.frag's gl_SampleMask[0] bits
+        std::clamp(settings.msaaSamples, 1, std::clamp(maxSamples, 1, SamplePattern::kMaxSamples));
     if (!target_ || target_->width != width || target_->height != height ||
         target_->samples != samples) {
         target_ = std::make_unique<Target>();

@@ -40,12 +40,24 @@ struct RenderSettings {
 };
 
 // The framebuffers of one draw(), both at least width x height. `multisampled` (any sample
-// count, one included) holds the model and needs a depth attachment for meshes (the sphere
-// impostor tests no depth); `resolved` has one sample per pixel and a float colour attachment.
+// count, one included) holds a mesh and needs a depth attachment; the sphere impostor only reads
+// its sample positions and writes `resolved`, which has one sample per pixel and a float colour
+// attachment.
 struct FrameTargets {
     GLuint multisampled = 0;
     GLuint resolved = 0;
 };
+
+// A framebuffer's sample positions in [0, 1)^2 of the pixel (one sample at the centre without
+// MSAA): the rays the sphere impostor tests for coverage. At most 32, the bits of the GLSL
+// coverage word sphere.frag's count would fill.
+struct SamplePattern {
+    static constexpr int kMaxSamples = 32;
+    int count = 1;
+    glm::vec2 positions[kMaxSamples] = {glm::vec2(0.5f)};
+};
+// The bound draw framebuffer's pattern (glGetMultisamplefv).
+SamplePattern boundSamplePattern();
 
 class Renderer {
   public:
@@ -71,12 +83,13 @@ class Renderer {
     void loadModel(const std::string& nameOrPath);
     bool ready() const { return hasEnvironment_ && (sphere_ || indexCount_ > 0); }
 
-    // One frame over (0, 0, width, height) of the caller's two framebuffers: the model into
-    // targets.multisampled (cleared to transparent: linear radiance premultiplied by coverage),
-    // its samples averaged into targets.resolved, and there the background composited behind it
-    // at one sample per pixel, out = model + (1 - alpha) background, alpha = coverage (nothing
-    // for the transparent background). Leaves targets.resolved bound; tone mapping is the
-    // caller's.
+    // One frame over (0, 0, width, height) of the caller's two framebuffers: a mesh into
+    // targets.multisampled (cleared to transparent: linear radiance premultiplied by coverage)
+    // and its samples averaged into targets.resolved, or the sphere impostor straight into
+    // targets.resolved with the coverage of targets.multisampled's sample pattern; there the
+    // background composited behind it at one sample per pixel, out = model + (1 - alpha)
+    // background, alpha = coverage (nothing for the transparent background). Leaves
+    // targets.resolved bound; tone mapping is the caller's.
     void draw(const Scene& scene, const FrameTargets& targets, int width, int height) const;
 
     // Renders scene.view.width x height into an internal float target and reads it back: linear
@@ -93,13 +106,17 @@ class Renderer {
     const gl::Program& shadingProgram(const shading::BsdfParams& p, bool sphere) const;
     // The passes of draw(): the model into the bound multisampled framebuffer, then the
     // background behind the resolved model in the bound single-sample one.
+    // `spherePattern`: the samples whose coverage the sphere impostor computes (the sphere
+    // only).
     void drawModel(const Scene& scene, const CameraFrame& frame, const glm::mat4& viewProjection,
-                   bool cullBackFaces, int width, int height) const;
+                   bool cullBackFaces, int width, int height,
+                   const SamplePattern* spherePattern) const;
     void drawBackground(const Scene& scene, const CameraFrame& frame,
                         const glm::mat4& viewProjection, int width, int height) const;
     void drawMesh(bool cullBackFaces) const;
-    void drawSphere(const gl::Program& shading, const CameraFrame& frame,
-                    const glm::mat4& viewProjection, int width, int height) const;
+    void drawSphere(const gl::Program& shading, const SamplePattern& pattern,
+                    const CameraFrame& frame, const glm::mat4& viewProjection, int width,
+                    int height) const;
 
     // The background program for one BackgroundKind other than Transparent (likewise cached).
     const gl::Program& backgroundProgram(BackgroundKind kind) const;

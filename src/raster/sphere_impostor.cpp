@@ -9,11 +9,84 @@ namespace pbr::raster {
 
 namespace {
 
-// The hull reaches this fraction beyond the silhouette circle, so that float rounding of the
-// corners cannot cut a hit off; nearer than kMinHullDistance the square grows without bound and
+// Nearer than this the hull square grows without bound (and reaches behind the near plane), and
 // the whole viewport is drawn instead.
-constexpr float kHullMargin = 1e-3f;
 constexpr float kMinHullDistance = 1.05f;
+
+// Pixels by which the hull is grown and the background's hole shrunk. Pixels are shaded where
+// their centre is inside a primitive, and a pixel's samples lie within sqrt(2)/2 of its centre
+// (positions in [0, 1)^2); the rest is room for the rasterizer's fixed-point snapping and the
+// float rounding of the corners and of each sample's hit test.
+constexpr float kEdgePixels = 1.5f;
+
+// The silhouette is the circle where the cone from the eye touches the sphere: centre eye / d^2,
+// radius sqrt(1 - 1 / d^2), in the plane normal to the eye direction. Any ray that hits crosses
+// that plane inside the circle, and a projective map keeps a convex figure in front of the eye
+// convex, so a polygon around (inside) the circle projects around (inside) the silhouette's
+// image. Writes `sides` points of that plane at `vertexRadius` times the circle's radius and
+// angles 2 pi (i + phase) / sides, and the circle's centre, in GL window coordinates (pixels);
+// false when one of them is not in front of the near plane.
+bool projectSilhouettePolygon(const CameraFrame& frame, const glm::mat4& viewProjection, float w,
+                              float h, int sides, float vertexRadius, float phase,
+                              glm::vec2* window, glm::vec2& windowCentre) {
+    const float d = glm::length(frame.eye);
+    const glm::vec3 axis = frame.eye / d;
+    const glm::vec3 centre = axis / d;
+    const float radius = vertexRadius * std::sqrt(1.0f - 1.0f / (d * d));
+    const glm::vec3 u = radius * shading::orthonormalTangent(axis);
+    const glm::vec3 v = radius * glm::normalize(glm::cross(axis, u));
+    auto toWindow = [&](const glm::vec3& p, glm::vec2& out) {
+        const glm::vec4 clip = viewProjection * glm::vec4(p, 1.0f);
+        if (!(clip.z > -clip.w) || !(clip.w > 0.0f)) return false;
+        out = glm::vec2((clip.x / clip.w + 1.0f) * 0.5f * w, (clip.y / clip.w + 1.0f) * 0.5f * h);
+        return true;
+    };
+    if (!toWindow(centre, windowCentre)) return false;
+    for (int i = 0; i < sides; ++i) {
+        const float angle =
+            6.28318530718f * (static_cast<float>(i) + phase) / static_cast<float>(sides);
+        if (!toWindow(centre + std::cos(angle) * u + std::sin(angle) * v, window[i])) return false;
+    }
+    return true;
+}
+
+// Moves each edge of a convex polygon (cyclic order, either winding, `inside` strictly inside
+// it) `distance` pixels along its normal, outward for a positive distance, and puts each corner
+// where its two moved edges meet. False when an edge is degenerate or the polygon no longer
+// holds `inside` (eroded away).
+bool offsetConvexPolygon(const glm::vec2* in, int n, glm::vec2 inside, float distance,
+                         glm::vec2* out) {
+    constexpr int kMaxSides = BackgroundCover::kHoleSides;
+    glm::vec2 normals[kMaxSides];  // inward unit normals
+    float offsets[kMaxSides];      // edge i, moved: dot(normals[i], x) >= offsets[i] inside
+    for (int i = 0; i < n; ++i) {
+        const glm::vec2 edge = in[(i + 1) % n] - in[i];
+        const float length = glm::length(edge);
+        if (!(length > 1e-3f)) return false;
+        glm::vec2 normal = glm::vec2(-edge.y, edge.x) / length;
+        if (glm::dot(normal, inside - in[i]) < 0.0f) normal = -normal;
+        normals[i] = normal;
+        offsets[i] = glm::dot(normal, in[i]) - distance;
+        if (!(glm::dot(normal, inside) > offsets[i])) return false;
+    }
+    for (int i = 0; i < n; ++i) {
+        // Corner i joins edges i - 1 and i (Cramer's rule on the two lines).
+        const int j = (i + n - 1) % n;
+        const float det = normals[j].x * normals[i].y - normals[j].y * normals[i].x;
+        if (!(std::fabs(det) > 1e-6f)) return false;
+        out[i] = glm::vec2(offsets[j] * normals[i].y - normals[j].y * offsets[i],
+                           normals[j].x * offsets[i] - offsets[j] * normals[i].x) /
+                 det;
+    }
+    // An edge shorter than the erosion allows turns round: the polygon would fold over.
+    for (int i = 0; i < n; ++i)
+        if (!(glm::dot(out[(i + 1) % n] - out[i], in[(i + 1) % n] - in[i]) > 0.0f)) return false;
+    return true;
+}
+
+glm::vec2 windowToNdc(glm::vec2 p, float w, float h) {
+    return glm::vec2(2.0f * p.x / w - 1.0f, 2.0f * p.y / h - 1.0f);
+}
 
 }  // namespace
 
@@ -38,33 +111,68 @@ SphereImpostor sphereImpostor(const CameraFrame& frame, const glm::mat4& viewPro
     const float margin = 1.05f * eyeDistance * std::sqrt(2.0f) * step + 1e-5f;
     s.quadMissDiscriminant = 1.0f - (1.0f + margin) * (1.0f + margin);
 
-    // The silhouette is the circle where the cone from the eye touches the sphere: centre
-    // eye / d^2, radius sqrt(1 - 1 / d^2), in the plane normal to the eye direction. Any ray that
-    // hits crosses that plane inside the circle, so a square around it, in front of the eye,
-    // projects to a quadrilateral that holds every covered sample.
+    // A square circumscribing the silhouette circle (corners at sqrt(2) its radius), grown by
+    // kEdgePixels on the screen: it holds the centre of every pixel with a covered sample.
     s.fullViewport = eyeDistance < kMinHullDistance;
-    if (!s.fullViewport) {
-        const glm::vec3 n = frame.eye / eyeDistance;
-        const glm::vec3 centre = n / eyeDistance;
-        const float radius =
-            (1.0f + kHullMargin) * std::sqrt(1.0f - 1.0f / (eyeDistance * eyeDistance));
-        const glm::vec3 u = radius * shading::orthonormalTangent(n);
-        const glm::vec3 v = radius * glm::normalize(glm::cross(n, u));
-        const glm::vec3 corners[4] = {centre - u - v, centre + u - v, centre - u + v,
-                                      centre + u + v};
-        for (int i = 0; i < 4; ++i) {
-            s.hullCorners[i] = viewProjection * glm::vec4(corners[i], 1.0f);
-            // Clipping at the near plane would cut the square, and with it hits farther away.
-            if (!(s.hullCorners[i].z > -s.hullCorners[i].w)) s.fullViewport = true;
-        }
-    }
+    glm::vec2 square[4], hull[4], centre;
+    if (!s.fullViewport)
+        s.fullViewport = !projectSilhouettePolygon(frame, viewProjection, w, h, 4, std::sqrt(2.0f),
+                                                   0.5f, square, centre) ||
+                         !offsetConvexPolygon(square, 4, centre, kEdgePixels, hull);
     if (s.fullViewport) {
-        s.hullCorners[0] = glm::vec4(-1.0f, -1.0f, 0.0f, 1.0f);
-        s.hullCorners[1] = glm::vec4(1.0f, -1.0f, 0.0f, 1.0f);
-        s.hullCorners[2] = glm::vec4(-1.0f, 1.0f, 0.0f, 1.0f);
-        s.hullCorners[3] = glm::vec4(1.0f, 1.0f, 0.0f, 1.0f);
+        hull[0] = glm::vec2(0.0f, 0.0f);
+        hull[1] = glm::vec2(w, 0.0f);
+        hull[2] = glm::vec2(w, h);
+        hull[3] = glm::vec2(0.0f, h);
     }
+    // Cyclic order to triangle-strip order. No depth is tested: z = 0.
+    const int strip[4] = {0, 1, 3, 2};
+    for (int i = 0; i < 4; ++i)
+        s.hullCorners[i] = glm::vec4(windowToNdc(hull[strip[i]], w, h), 0.0f, 1.0f);
     return s;
+}
+
+BackgroundCover wholeViewportCover() {
+    // One triangle whose inside holds the clip square [-1, 1]^2 (as ibl/fullscreen.vert's).
+    BackgroundCover cover;
+    cover.vertexCount = 3;
+    cover.vertices[0] = glm::vec2(-1.0f, -1.0f);
+    cover.vertices[1] = glm::vec2(3.0f, -1.0f);
+    cover.vertices[2] = glm::vec2(-1.0f, 3.0f);
+    return cover;
+}
+
+BackgroundCover backgroundCover(const CameraFrame& frame, const glm::mat4& viewProjection,
+                                int width, int height) {
+    if (glm::length(frame.eye) < kMinHullDistance) return wholeViewportCover();
+    // A polygon inscribed in the silhouette circle (1e-3 inside it), eroded by kEdgePixels: a
+    // pixel whose centre it holds has every sample inside the silhouette.
+    constexpr int n = BackgroundCover::kHoleSides;
+    const float w = static_cast<float>(width), h = static_cast<float>(height);
+    glm::vec2 inscribed[n], hole[n], windowCentre;
+    if (!projectSilhouettePolygon(frame, viewProjection, w, h, n, 1.0f - 1e-3f, 0.0f, inscribed,
+                                  windowCentre) ||
+        !offsetConvexPolygon(inscribed, n, windowCentre, -kEdgePixels, hole))
+        return wholeViewportCover();
+    // Wedges from the hole's corners outward along the rays from the centre, far past the
+    // viewport: they tile the plane outside the hole, and neighbours share bit-identical
+    // corners, so no pixel is drawn twice (the composite must add the background once).
+    const float reach = 4.0f * (w + h);
+    glm::vec2 holeNdc[n], outerNdc[n];
+    for (int i = 0; i < n; ++i) {
+        const glm::vec2 outward = glm::normalize(hole[i] - windowCentre);
+        const glm::vec2 outer = hole[i] + reach * outward;
+        holeNdc[i] = windowToNdc(hole[i], w, h);
+        outerNdc[i] = windowToNdc(outer, w, h);
+    }
+    BackgroundCover cover;
+    for (int i = 0; i < n; ++i) {
+        const int k = (i + 1) % n;
+        const glm::vec2 wedge[6] = {holeNdc[i], holeNdc[k],  outerNdc[k],
+                                    holeNdc[i], outerNdc[k], outerNdc[i]};
+        for (const glm::vec2& corner : wedge) cover.vertices[cover.vertexCount++] = corner;
+    }
+    return cover;
 }
 
 }  // namespace pbr::raster

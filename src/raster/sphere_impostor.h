@@ -1,6 +1,6 @@
 // sphere_impostor.h — what the ray-cast sphere (shaders/raster/sphere.vert, sphere.frag) takes
 // from the camera: a hull around the unit sphere's silhouette, the camera rays per window
-// position and the per-quad miss test's threshold.
+// position and the per-quad miss test's threshold; and where the background behind it is drawn.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -11,8 +11,10 @@ namespace pbr::raster {
 
 struct SphereImpostor {
     // Clip-space corners of the hull, triangle-strip order: a square in the plane of the
-    // silhouette circle, circumscribing it, or the whole viewport (fullViewport) when that
-    // square would reach behind the near plane (an eye close to or inside the sphere).
+    // silhouette circle, circumscribing it, projected and grown by 1.5 pixels (a pixel is
+    // shaded only where its centre is inside, and it must be wherever a sample is covered), or
+    // the whole viewport (fullViewport) when that square would reach behind the near plane (an
+    // eye close to or inside the sphere).
     glm::vec4 hullCorners[4];
     bool fullViewport;
     // The ray through GL window position (x, y) is normalize(rayBase + x rayDx + y rayDy).
@@ -25,5 +27,22 @@ struct SphereImpostor {
 // matrix) over a width x height viewport.
 SphereImpostor sphereImpostor(const CameraFrame& frame, const glm::mat4& viewProjection, int width,
                               int height);
+
+// Triangles (clip-space x, y; z = 0, w = 1) that cover the viewport except for a polygon inside
+// the sphere's silhouette, eroded so that every sample of every pixel whose centre it holds hits
+// the sphere: there the impostor's alpha is exactly 1 and the background's composite, out =
+// model + (1 - alpha) background, adds nothing, so the background need not be shaded there
+// (llvmpipe shades only the 4x4 blocks a primitive touches). One triangle over the viewport when
+// there is no such polygon (the eye near or inside the sphere, a silhouette a few pixels wide).
+struct BackgroundCover {
+    static constexpr int kHoleSides = 16;
+    static constexpr int kMaxVertices = 6 * kHoleSides;
+    int vertexCount = 0;
+    glm::vec2 vertices[kMaxVertices];
+};
+BackgroundCover backgroundCover(const CameraFrame& frame, const glm::mat4& viewProjection,
+                                int width, int height);
+// The one triangle over the whole viewport (a mesh's background).
+BackgroundCover wholeViewportCover();
 
 }  // namespace pbr::raster

@@ -1,7 +1,9 @@
 // The built-in sphere's ray-cast impostor (Renderer::setSphere) against the same sphere as a
 // mesh (its glTF UV sphere, loaded by file path): the same image up to the mesh's facets, edges
 // antialiased by 4x MSAA, the background filling exactly what the sphere leaves uncovered, and
-// the hull's fallbacks (eye near or inside the sphere, an off-centre target, no MSAA).
+// the hull's fallbacks (eye near or inside the sphere, an off-centre target, no MSAA); each
+// pixel's coverage against the shared hit test of its sample rays; the hull and the
+// background's hole against the pixels they must (or may) hold.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +12,8 @@
 
 #include "core/camera.h"
 #include "core/paths.h"
+#include "core/shading.h"
+#include "gl/gl_objects.h"
 #include "raster/sphere_impostor.h"
 #include "raster_test_util.h"
 
@@ -32,6 +36,31 @@ Pair renderBoth(const Scene& scene, const raster::RenderSettings& settings = {})
     f.renderer->loadModel(uvSpherePath());
     p.mesh = f.renderer->render(scene, settings);
     return p;
+}
+
+// The impostor's camera ray through GL window position p (y up).
+glm::vec3 windowRay(const raster::SphereImpostor& s, glm::vec2 p) {
+    return glm::normalize(s.rayBase + p.x * s.rayDx + p.y * s.rayDy);
+}
+
+// Whether window point p is inside the convex polygon `loop` (either winding) by more than
+// `margin` pixels (a point within `margin` of an edge may go either way under the rasterizer's
+// rules; a negative margin admits those).
+bool insideConvexPolygon(glm::vec2 p, const glm::vec2* loop, int n, float margin) {
+    bool counterClockwise = true, clockwise = true;
+    for (int i = 0; i < n; ++i) {
+        const glm::vec2 from = loop[i], e = loop[(i + 1) % n] - from;
+        // Distance of p from edge i's line, positive on its left.
+        const float left = (e.x * (p.y - from.y) - e.y * (p.x - from.x)) / glm::length(e);
+        counterClockwise &= left > margin;
+        clockwise &= -left > margin;
+    }
+    return counterClockwise || clockwise;
+}
+
+glm::vec2 ndcToWindow(glm::vec2 ndc, int w, int h) {
+    return glm::vec2((ndc.x + 1.0f) * 0.5f * static_cast<float>(w),
+                     (ndc.y + 1.0f) * 0.5f * static_cast<float>(h));
 }
 
 int partialPixels(const Image& image) {
@@ -177,6 +206,129 @@ TEST(SphereImpostor, CameraRaysAreTheCamerasPrimaryRays) {
         }
     std::printf("smallest cosine between the impostor's and the camera's rays: %.9f\n",
                 static_cast<double>(worst));
+}
+
+// The impostor writes the resolved pixel itself: alpha = the share of the multisampled target's
+// samples whose rays hit (the shared sphereHit, as the tracer's primary rays), for every pixel,
+// centred and off-centre views. Samples within 1e-5 of grazing (the discriminant, ~1e-6 of
+// float rounding between GLSL and C++) may go either way; measured: no pixel differs.
+TEST(SphereImpostor, CoverageIsTheShareOfSampleRaysThatHit) {
+    RasterFixture f("studio", "sphere");
+    gl::Renderbuffer colour = gl::createRenderbuffer();
+    glNamedRenderbufferStorageMultisample(colour.id(), 4, GL_RGBA16F, 1, 1);
+    gl::Framebuffer probe = gl::createFramebuffer();
+    glNamedFramebufferRenderbuffer(probe.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.id());
+    glBindFramebuffer(GL_FRAMEBUFFER, probe.id());
+    const raster::SamplePattern pattern = raster::boundSamplePattern();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    ASSERT_EQ(pattern.count, 4);
+
+    for (int view = 0; view < 2; ++view) {
+        Scene scene = canonicalScene("red_plastic", "studio", 96);
+        if (view == 1) {
+            scene.camera.target = glm::vec3(0.5f, -0.3f, 0.2f);
+            scene.camera.azimuthDeg = 35.0f;
+            scene.camera.elevationDeg = 20.0f;
+            scene.view.width = 80;
+        }
+        const int w = scene.view.width, h = scene.view.height;
+        const Image image = f.renderer->render(scene);
+        const CameraFrame frame = cameraFrame(scene.camera, w, h);
+        const raster::SphereImpostor s = raster::sphereImpostor(
+            frame, projectionMatrix(frame, 0.1f, 100.0f) * viewMatrix(frame), w, h);
+        int partial = 0, ambiguous = 0, wrong = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                int hits = 0;
+                bool grazing = false;
+                for (int i = 0; i < pattern.count; ++i) {
+                    glm::vec3 ray = windowRay(s, glm::vec2(x, y) + pattern.positions[i]);
+                    hits += shading::sphereHit(frame.eye, ray) ? 1 : 0;
+                    grazing |= std::abs(shading::sphereDiscriminant(frame.eye, ray)) < 1e-5f;
+                }
+                const float alpha = image.at(x, h - 1 - y).a;
+                partial += hits > 0 && hits < pattern.count ? 1 : 0;
+                if (alpha * static_cast<float>(pattern.count) == static_cast<float>(hits)) continue;
+                if (grazing)
+                    ++ambiguous;
+                else
+                    ++wrong;
+            }
+        std::printf("view %d: %d partly covered pixels, %d grazing ones differ, %d others\n", view,
+                    partial, ambiguous, wrong);
+        EXPECT_GT(partial, 50);  // measured 192 and 91
+        EXPECT_EQ(wrong, 0) << "view " << view;
+        EXPECT_LE(ambiguous, 2) << "view " << view;
+    }
+}
+
+// Where the background is not drawn (the hole of raster::backgroundCover) every point of the
+// pixel sees the sphere, so its alpha is exactly 1 and the composite adds nothing; and the hull
+// holds the centre of every pixel that has a covered point (a 5x5 grid over the pixel, corners
+// included, stands for its samples). Pixel centres within 0.01 px of an edge are not judged.
+// Measured at the default 1280x720 view: 274680 of the disc's 279500 whole pixels skipped.
+TEST(SphereImpostor, BackgroundHoleAndHullFitTheSilhouette) {
+    struct View {
+        int w, h;
+        float distance, azimuth, elevation;
+        glm::vec3 target;
+    };
+    const View views[] = {{1280, 720, 4.2f, 0.0f, 0.0f, glm::vec3(0.0f)},
+                          {128, 128, 4.2f, 30.0f, 15.0f, glm::vec3(0.0f)},
+                          {96, 64, 3.1f, 40.0f, -25.0f, glm::vec3(0.2f, -0.1f, 0.3f)},
+                          {64, 64, 1.3f, 10.0f, 70.0f, glm::vec3(0.0f)},
+                          {64, 64, 60.0f, 0.0f, 0.0f, glm::vec3(0.0f)}};
+    for (const View& v : views) {
+        OrbitCamera camera;
+        camera.distance = v.distance;
+        camera.azimuthDeg = v.azimuth;
+        camera.elevationDeg = v.elevation;
+        camera.target = v.target;
+        const CameraFrame frame = cameraFrame(camera, v.w, v.h);
+        const glm::mat4 viewProjection = projectionMatrix(frame, 0.1f, 100.0f) * viewMatrix(frame);
+        const raster::SphereImpostor s = raster::sphereImpostor(frame, viewProjection, v.w, v.h);
+        const raster::BackgroundCover cover =
+            raster::backgroundCover(frame, viewProjection, v.w, v.h);
+        glm::vec2 hull[4], coverWindow[raster::BackgroundCover::kMaxVertices];
+        for (int i = 0; i < 4; ++i)
+            hull[i] = ndcToWindow(glm::vec2(s.hullCorners[i]) / s.hullCorners[i].w, v.w, v.h);
+        // The strip's corners in order round the quadrilateral.
+        const glm::vec2 hullLoop[4] = {hull[0], hull[1], hull[3], hull[2]};
+        for (int i = 0; i < cover.vertexCount; ++i)
+            coverWindow[i] = ndcToWindow(cover.vertices[i], v.w, v.h);
+        int skipped = 0, whole = 0, badHole = 0, badHull = 0;
+        for (int y = 0; y < v.h; ++y)
+            for (int x = 0; x < v.w; ++x) {
+                const glm::vec2 corner(static_cast<float>(x), static_cast<float>(y));
+                int hits = 0;
+                for (int j = 0; j <= 4; ++j)
+                    for (int i = 0; i <= 4; ++i) {
+                        const glm::vec2 point = corner + 0.25f * glm::vec2(i, j);
+                        hits += shading::sphereHit(frame.eye, windowRay(s, point)) ? 1 : 0;
+                    }
+                whole += hits == 25 ? 1 : 0;
+                const glm::vec2 centre = corner + 0.5f;
+                bool mayDraw = false;
+                for (int t = 0; t + 2 < cover.vertexCount && !mayDraw; t += 3)
+                    mayDraw = insideConvexPolygon(centre, &coverWindow[t], 3, -0.01f);
+                if (!mayDraw) {
+                    ++skipped;
+                    badHole += hits < 25 ? 1 : 0;
+                }
+                const bool inHull = insideConvexPolygon(centre, hullLoop, 4, 0.01f);
+                badHull += hits > 0 && !inHull ? 1 : 0;
+            }
+        std::printf("%dx%d at distance %.1f: %d of %d whole pixels skip the background\n", v.w, v.h,
+                    static_cast<double>(v.distance), skipped, whole);
+        EXPECT_EQ(badHole, 0) << v.w << "x" << v.h << " distance " << v.distance;
+        EXPECT_EQ(badHull, 0) << v.w << "x" << v.h << " distance " << v.distance;
+        // The hole does its job where the sphere is large on the screen: measured 96.7% of the
+        // whole pixels at 1280x720 and 94.1% at 128x128 (the 16-gon holds 97.4% of the disc,
+        // less the 1.5 px erosion).
+        if (v.distance == 4.2f) {
+            EXPECT_GT(skipped, 0.9 * whole);
+        }
+    }
 }
 
 }  // namespace
