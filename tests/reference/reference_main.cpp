@@ -9,9 +9,12 @@
 //       writes the budgets file from a fresh table (see budgets() for the rule).
 //   pbr_reference noise --spp N PRESET ENV
 //       relMAE between two traces of N spp with different seeds (how much of a number is noise).
-//   pbr_reference rings --refs DIR PRESET ENV
+//   pbr_reference rings --refs DIR [--set KEY=VALUE...] [--trace SPP] PRESET ENV
 //       where on the sphere the table's relMAE comes from: per ring of NoV, its share of the
-//       relMAE and the ratio raster / reference of the ring's summed radiance.
+//       relMAE, the part of it where the raster is too bright, and the ratio raster / reference
+//       of the ring's summed radiance. --set overrides material parameters (a lobe switched off:
+//       specular=0, sheen=0); --trace compares against a fresh trace of SPP samples of that
+//       variant instead of the committed reference (which only holds the presets).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -47,6 +50,9 @@ struct Args {
     fs::path refs, budgets, markdown;
     int spp = kReferenceSpp, threads = 0;
     std::vector<std::string> names;
+    std::vector<std::string> overrides;  // rings: material key=value
+    int traceSpp = 0;                    // rings: > 0 traces the reference
+    fs::path reference;                  // rings: the reference's file (read, or the trace's)
 };
 
 // The usage at the top of this file, through CLI11 (as pbrview's own commands): MODE, options,
@@ -61,6 +67,11 @@ Args parseArgs(int argc, char** argv) {
     app.add_option("--markdown", a.markdown, "file the table (or the budgets) is written to");
     app.add_option("--spp", a.spp, "samples per pixel")->check(CLI::Range(0, 1 << 24));
     app.add_option("--threads", a.threads, "threads (0: all cores)")->check(CLI::Range(0, 1 << 24));
+    app.add_option("--set", a.overrides, "rings: material override KEY=VALUE (repeatable)");
+    app.add_option("--trace", a.traceSpp, "rings: trace the reference at this many spp")
+        ->check(CLI::Range(1, 1 << 24));
+    app.add_option("--reference", a.reference,
+                   "rings: compare against this EXR (with --trace: write the trace there)");
     pbr::test::parseToolArgs(app, argc, argv, "regenerate, table, noise, budgets, rings");
     return a;
 }
@@ -186,8 +197,11 @@ double canonicalNoV(const Scene& scene, int x, int y) {
 }
 
 int rings(const Args& a) {
-    if (a.refs.empty() || a.names.size() != 2) throw Error("rings takes --refs DIR PRESET ENV");
+    if ((a.refs.empty() && a.traceSpp == 0 && a.reference.empty()) || a.names.size() != 2)
+        throw Error("rings takes --refs DIR, --reference FILE or --trace SPP, and PRESET ENV");
     Scene scene = canonicalScene(a.names[0], a.names[1]);
+    for (const std::string& assignment : a.overrides)
+        applyMaterialOverride(scene.material, assignment);
     std::unique_ptr<gl::Context> context = gl::createHeadlessContext(gl::Backend::OSMesa);
     raster::Renderer renderer;
     renderer.setEnvironment(loadEnvironment(a.names[1]));
@@ -195,7 +209,14 @@ int rings(const Args& a) {
     raster::RenderSettings settings;
     settings.supersample = 4;  // as measureTable
     Image raster = renderer.render(scene, settings);
-    Image reference = loadImage(referencePath(a.refs, a.names[0], a.names[1]));
+    Image reference;
+    if (a.traceSpp > 0) {
+        reference = trace(scene, a.traceSpp, kReferenceSeed, a.threads);
+        if (!a.reference.empty()) saveExr(reference, a.reference, ExrPrecision::Half);
+    } else {
+        reference = loadImage(a.reference.empty() ? referencePath(a.refs, a.names[0], a.names[1])
+                                                  : a.reference);
+    }
     // The loop indexes both images by the reference's size.
     if (raster.width != reference.width || raster.height != reference.height)
         throw Error("rings: the raster image is " + std::to_string(raster.width) + "x" +
@@ -203,7 +224,8 @@ int rings(const Args& a) {
                     referencePath(a.refs, a.names[0], a.names[1]).string() + " is " +
                     std::to_string(reference.width) + "x" + std::to_string(reference.height));
     constexpr int kRings = 10;  // ring k: NoV in [k / 10, (k + 1) / 10); the edge pixels first
-    double absDiff[kRings + 1] = {}, sumRaster[kRings + 1] = {}, sumRef[kRings + 1] = {};
+    double absDiff[kRings + 1] = {}, brightDiff[kRings + 1] = {}, sumRaster[kRings + 1] = {},
+                            sumRef[kRings + 1] = {};
     int count[kRings + 1] = {};
     double total = 0.0;
     for (int y = 0; y < reference.height; ++y)
@@ -214,14 +236,17 @@ int rings(const Args& a) {
             int k = NoV < 0.0 ? 0 : 1 + std::min(kRings - 1, static_cast<int>(NoV * kRings));
             for (int c = 0; c < 3; ++c) {
                 absDiff[k] += static_cast<double>(std::abs(r[c] - t[c]));
+                brightDiff[k] += static_cast<double>(std::max(r[c] - t[c], 0.0f));
                 sumRaster[k] += static_cast<double>(r[c]);
                 sumRef[k] += static_cast<double>(t[c]);
                 total += static_cast<double>(std::abs(t[c]));
             }
             ++count[k];
         }
-    std::printf("%s %s: relMAE %.4f\n  NoV ring     pixels  share of relMAE  raster/ref\n",
-                a.names[0].c_str(), a.names[1].c_str(), coveredRelMae(raster, reference));
+    std::printf(
+        "%s %s: relMAE %.4f\n  NoV ring     pixels  share of relMAE  (too bright)  "
+        "raster/ref\n",
+        a.names[0].c_str(), a.names[1].c_str(), coveredRelMae(raster, reference));
     for (int k = 0; k <= kRings; ++k) {
         if (count[k] == 0) continue;
         char ring[32];
@@ -230,8 +255,8 @@ int rings(const Args& a) {
         else
             std::snprintf(ring, sizeof ring, "%.1f-%.1f  ", (k - 1) / double(kRings),
                           k / double(kRings));
-        std::printf("  %s %7d  %15.4f  %10.4f\n", ring, count[k], absDiff[k] / total,
-                    sumRaster[k] / std::max(sumRef[k], 1e-30));
+        std::printf("  %s %7d  %15.4f  %12.4f  %10.4f\n", ring, count[k], absDiff[k] / total,
+                    brightDiff[k] / total, sumRaster[k] / std::max(sumRef[k], 1e-30));
     }
     return 0;
 }
