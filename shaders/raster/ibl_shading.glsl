@@ -11,8 +11,9 @@
 //     dominant direction of rough specular lobes (specularLean). (Its listing 26, the diffuse
 //     one, gave way to [6]: matte_white relMAE studio 0.048 -> 0.011.)
 // [6] Burley's diffuse lobe is a polynomial in l.v and (1 - NoL)^5: its integral is a sum of
-//     baked moments of the environment (shared/diffuse_moments.glsl); the HK lobe and sheen are
-//     read through the same maps by their NoL profile and centroid.
+//     baked moments of the environment (shared/diffuse_moments.glsl); the HK lobe is read
+//     through the same maps by its NoL profile, sheen as a prefiltered lobe matched to its
+//     centroid (sheenRadiance).
 // Includers define msTableTexel and include shared/bsdf.glsl first. PBR_NO_CLEARCOAT and
 // PBR_NO_TRANSMISSION leave out those lobes' code for materials without them (llvmpipe
 // executes both sides of a branch; raster/renderer.cpp compiles one program per variant).
@@ -121,13 +122,35 @@ vec3 subsurfaceDiffuseRadiance(DiffuseMoments m, float NoV, float perceptualRoug
            (lutAlbedo / (1.0f + (2.0f / 3.0f) * g));
 }
 
-// The irradiance along the sheen lobe's centroid (sheenCentroid), per pi.
-vec3 sheenIrradiance(vec3 N, vec3 T, vec3 V, float NoV) {
+// The sheen lobe (evalSheen, (1 - LoH)^5 NoL) per unit albedo, read from the prefiltered chain
+// as a GGX lobe about a direction beside its centroid. Its NoL-weighted mean direction
+// (sheenCentroid) is 0.88 long (quadrature: 0.879 at NoV 0.05, 0.868 at 0.5, 0.796 at 0.9), a
+// lobe far narrower than the cosine lobe of one irradiance read about it (mean cosine 2/3), which
+// the earlier read was: relMAE of velvet's sheen alone (baseColor 0, sheenTint 0, specular 0)
+// against 2048-spp traces, studio/outdoor, 0.707/0.314. The prefiltered lobe D(h) NoL about d
+// has mean cosine 0.918/0.867/0.815 at perceptual roughness 0.4/0.5/0.6, so the read takes the
+// roughness whose mean cosine is the centroid's length, linear through those points
+// (kSheenRoughness + kSheenRoughnessSlope (|c| - 0.867)): 0.368/0.119 (a fixed 0.3/0.4/0.45/0.5/
+// 0.65/0.8: 0.561/0.191, 0.414/0.121, 0.383/0.114, 0.377/0.118, 0.508/0.185, 0.588/0.246).
+// The direction leans from the centroid toward the horizon, its normal part scaled by
+// kSheenCentroidNormalScale: the centroid averages directions spread in azimuth along the far
+// horizon, which shortens its tangent part, while a lobe about d keeps its mass around d. Whole
+// velvet relMAE studio/outdoor (was 0.0894/0.0610): scale 1 0.0527/0.0221, 0.8 0.0424/0.0218,
+// 0.7 0.0394/0.0225, 0.6 0.0389/0.0242; at 0.7, kSheenRoughness 0.4 0.0488/0.0254 and 0.6
+// 0.0501/0.0310. A linear lobe a + b_n NoL + b_t (t.l) matching the same moments through E0 and
+// M0 measured 1.205/0.181 on the sheen alone: it weighs the side horizons, where the sheen is
+// ~0, as much as the far one. The chain's uniform environment gives 1: the furnace is unchanged.
+const float kSheenRoughness = 0.5f;
+const float kSheenRoughnessSlope = -1.96f;
+const float kSheenCentroidNormalScale = 0.7f;
+vec3 sheenRadiance(vec3 N, vec3 T, vec3 V, float NoV) {
     vec3 toward = V - N * NoV;
     float len2 = dot(toward, toward);
     toward = len2 > 1e-8f ? toward * inversesqrt(len2) : T;
     vec2 c = sheenCentroid(NoV);
-    return diffuseIrradiance(normalize(c.x * N + c.y * toward));
+    float roughness = kSheenRoughness + kSheenRoughnessSlope * (length(c) - 0.867f);
+    return prefilteredRadiance(normalize(kSheenCentroidNormalScale * c.x * N + c.y * toward),
+                               roughness);
 }
 
 // Texture coordinates of the LUTs' layout (lut_integrands.glsl): NoV at texel centres, rows at
@@ -337,8 +360,8 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // x: sheen albedo (the same in every row), w: the Burley albedo's Fw-weighted part.
     vec4 coatLut = texture(uCoatLut, lutCoord(NoV, p.perceptualRoughness));
 
-    // Diffuse: Burley's and the HK lobe from the moments [6]; sheen as its albedo x the
-    // irradiance along its centroid.
+    // Diffuse: Burley's and the HK lobe from the moments [6]; sheen as its albedo x a
+    // prefiltered lobe beside its centroid.
     vec4 dfgDiffuse = texture(uDfgLut, lutCoord(NoV, p.perceptualRoughness));
     // The near-diffuse lobes under a clearcoat: Burley/HK diffuse, sheen and multiple scattering.
     // Metals have no diffuse lobe: PBR_NO_DIFFUSE (surface_shading.glsl) makes this test a
@@ -355,7 +378,7 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
         broad = p.diffuseColor * diffuse;
     }
     if (maxComponent(p.sheenColor) > 0.0f)
-        broad += p.sheenColor * coatLut.x * sheenIrradiance(N, T, V, NoV);
+        broad += p.sheenColor * coatLut.x * sheenRadiance(N, T, V, NoV);
 
     // GGX specular [1] and its multiple-scattering lobe [2].
     vec3 dRdx = dFdx(R), dRdy = dFdy(R);
