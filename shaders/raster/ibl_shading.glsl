@@ -326,24 +326,48 @@ float anisotropicAlbedoRoughness(vec3 T, vec3 B, vec3 V, float alphaX, float alp
 }
 
 // A rough GGX lobe, cut by the horizon and masked toward it, leans from R toward N: Frostbite's
-// fitted dominant direction [5, listing 22], lean = (1 - a)(sqrt(1 - a) + a) for GGX alpha a.
-// Fitted for F = 1, it fits the F0 A part of the split sum, not Schlick's grazing B part, which
-// leans the other way, so it is weighted by (F0 A / (F0 A + B))^2, faded in between perceptual
-// roughness 0.5 and 0.7 (the sharper lobes, read as ellipses, lost accuracy with it) and taken
-// kSpecularLeanStrength of the way. Measured relMAE studio/outdoor:
-//   unweighted, every roughness: rough_aluminium 0.219/0.172 -> 0.186/0.076, but copper
-//     0.212/0.056 -> 0.240/0.067, polished_gold 0.136/0.070 -> 0.166/0.078, rubber 0.085/0.091
-//     -> 0.126/0.067;
-//   as here at strength 1 / 0.75 / 0.5: rough_aluminium 0.181/0.112, 0.186/0.127, 0.194/0.142;
-//     rubber 0.091/0.049, 0.086/0.053, 0.085/0.065; velvet (0.125/0.088) 0.136/0.097,
-//     0.133/0.094, 0.129/0.090; matte_white (0.049/0.024) 0.049/0.020, 0.049/0.021,
-//     0.050/0.022; the presets below roughness 0.5 unchanged. 0.5 keeps velvet within a few
-//     thousandths of where it was.
-const float kSpecularLeanStrength = 0.5f;
-float specularLean(float alpha, float perceptualRoughness, float f0A, float B) {
+// fitted dominant direction [5, listing 22], lean = (1 - a)(sqrt(1 - a) + a) for GGX alpha a,
+// faded in between perceptual roughness 0.5 and 0.7 (the sharper lobes, read as ellipses, lost
+// accuracy with it). It is the direction of the F0 A part of the split sum alone: Schlick's
+// grazing B part is read apart (grazingLobeRadiance), so the lean is taken the whole way.
+// Earlier, with one read for both parts, the lean was weighted by (F0 A / (F0 A + B))^2 and
+// taken half way (strength 1 / 0.75 / 0.5 then: rough_aluminium 0.181/0.112, 0.186/0.127,
+// 0.194/0.142; rubber 0.091/0.049, 0.086/0.053, 0.085/0.065; unweighted at every roughness,
+// copper 0.212/0.056 -> 0.240/0.067 and polished_gold 0.136/0.070 -> 0.166/0.078). With B
+// apart (relMAE studio/outdoor, was rough_aluminium 0.165/0.118, rubber 0.064/0.059, velvet
+// 0.039/0.023): unweighted strength 0.5 rubber 0.054/0.049; 0.75 0.052/0.027; 1 rough_aluminium
+// 0.152/0.089, rubber 0.052/0.018, velvet 0.044/0.022; 1.25 rough_aluminium 0.149, rubber
+// studio 0.061, velvet studio 0.047.
+float specularLean(float alpha, float perceptualRoughness) {
     float lean = (1.0f - alpha) * (sqrt(1.0f - alpha) + alpha);
-    float weight = sqr(f0A / max(f0A + B, 1e-6f)) * smoothstep(0.5f, 0.7f, perceptualRoughness);
-    return mix(1.0f, lean, kSpecularLeanStrength * weight);
+    return mix(1.0f, lean, smoothstep(0.5f, 0.7f, perceptualRoughness));
+}
+
+// The radiance of Schlick's grazing part B = int f_GGX(F = 1) (1 - VoH)^5 NoL of a rough lobe.
+// Its NoL-weighted mean direction lies 67-70 degrees from N away from V, 0.87-0.97 long, at every
+// roughness from 0.5 to 1 and every NoV (quadrature of the shared GGX, height-correlated G: at
+// roughness 0.9 and NoV 0.5 it is 68 degrees, R 60, the F0 A part 8), beyond R toward the far
+// horizon, like the sheen (sheenRadiance): it is read there, as a prefiltered lobe kGrazingAngle
+// from N at kGrazingRoughness, faded in over kGrazingFade (below it B lies about R and keeps the
+// GGX lobe's read). Against a 2048-spp trace of the B part alone (specular 0, baseColor 0, sheen
+// 0; studio), velvet/rubber relMAE 1.021/1.203 with B read in the GGX lobe (2x bright at the
+// rim); angle/roughness 62/0.45 0.540/0.508, 68/0.45 0.380/0.324, 74/0.35 0.495/0.451, 74/0.45
+// 0.302/0.257, 74/0.55 0.282/0.299, 80/0.45 0.375/0.361; the whole table's total, 74/0.45 1.8762,
+// 74/0.5 1.8817, the sheen's own read 1.9148. Fade 0.4-0.6 (table total 1.8762; 0.3-0.5 1.8792,
+// red_plastic outdoor 0.027 -> 0.030; 0.2-0.5 1.8999; 0.5-0.7 1.8758, skin studio 0.032 ->
+// 0.035). The chain's uniform environment gives 1: the furnace is unchanged.
+const float kGrazingAngle = 1.2915f;  // 74 degrees
+const float kGrazingRoughness = 0.45f;
+const vec2 kGrazingFade = vec2(0.4f, 0.6f);
+vec3 grazingLobeRadiance(vec3 N, vec3 T, vec3 V, float NoV, float perceptualRoughness,
+                         vec3 lobe) {
+    float w = smoothstep(kGrazingFade.x, kGrazingFade.y, perceptualRoughness);
+    if (w <= 0.0f) return lobe;
+    vec3 toward = V - N * NoV;
+    float len2 = dot(toward, toward);
+    toward = len2 > 1e-8f ? toward * inversesqrt(len2) : T;
+    vec3 d = cos(kGrazingAngle) * N - sin(kGrazingAngle) * toward;
+    return mix(lobe, prefilteredRadiance(d, kGrazingRoughness), w);
 }
 
 // N, T, B: world-space shading frame (T along alphaX); V: unit direction toward the eye;
@@ -383,10 +407,11 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // GGX specular [1] and its multiple-scattering lobe [2].
     vec3 dRdx = dFdx(R), dRdy = dFdy(R);
     // The GGX lobe's radiance, also the transmissive dielectric's reflection (same alphas).
-    float lean = specularLean(sqrt(p.alphaX * p.alphaY), p.perceptualRoughness,
-                              luminance(p.specularF0) * dfg.x, dfg.y);
+    float lean = specularLean(sqrt(p.alphaX * p.alphaY), p.perceptualRoughness);
     vec3 lobe = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy, lean);
-    vec3 specular = lobe * (p.specularF0 * dfg.x + dfg.y);
+    // Schlick's grazing part B lies beyond R toward the far horizon on rough lobes.
+    vec3 grazing = grazingLobeRadiance(N, T, V, NoV, p.perceptualRoughness, lobe);
+    vec3 specular = lobe * p.specularF0 * dfg.x + grazing * dfg.y;
     // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
     // uniform), so it takes the cosine-weighted irradiance around N.
     if (p.energyCompensation)
@@ -450,8 +475,9 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     float keep = 1.0f - p.clearcoat * CLEARCOAT_F0;
     float lose = p.clearcoat * (1.0f - CLEARCOAT_F0);
     float coatSpecular = texture(uCoatLut, lutCoord(NoV, albedoRoughness)).z;
-    vec3 specularKept = lobe * (keep * (p.specularF0 * dfg.x + dfg.y) -
-                                lose * (p.specularF0 * (dfg.y - coatSpecular) + coatSpecular));
+    // The F0 parts in the GGX lobe's read, the rest (Fw-weighted, grazing) in B's.
+    vec3 specularKept = lobe * (p.specularF0 * (keep * dfg.x - lose * (dfg.y - coatSpecular))) +
+                        grazing * (keep * dfg.y - lose * coatSpecular);
     float broadKept = keep - lose * coatLut.w / max(dfgDiffuse.z, 1e-6f);
     return coat + broadKept * broad + p.specularWeight * specularKept +
            (1.0f - p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV)) * dielectric;
