@@ -370,6 +370,35 @@ vec3 grazingLobeRadiance(vec3 N, vec3 T, vec3 V, float NoV, float perceptualRoug
     return mix(lobe, prefilteredRadiance(d, kGrazingRoughness), w);
 }
 
+// The F0 A part of the roughest GGX lobes, int f_GGX(F = 1) (1 - (1 - VoH)^5) NoL, is near
+// diffuse and wider than a cosine: its NoL-weighted mean direction is 0.57-0.67 long (a cosine
+// lobe's is 2/3, the widest lobe of the prefiltered chain), within 17 degrees of N (quadrature of
+// the shared GGX: at roughness 0.9 and NoV 0.5 (0.629 n, -0.087 t), t the unit tangent toward
+// V; at roughness 1 (0.611 n, 0.005 t)). It is read as the lobe (a + b (1 - NoL)^5 + c (t.l))
+// NoL, whose zeroth and first moments are those, through the diffuse moments [6]: with
+// int NoL = pi, int NoL (1 - NoL)^5 = pi / 21, their n-moments 2 pi / 3 and pi / 84 and int NoL
+// (t.l)^2 = pi / 4, per pi and unit albedo (12 m_n - 3) / 5 E0 + (168 - 252 m_n) / 5 E_F +
+// 4 m_t t.M0 (1 under a uniform environment). m_n is a fit over roughness 0.8-1 and NoV
+// (0.557 + 0.26 (1 - roughness) + 0.0775 NoV, within 0.01 of the quadrature); m_t's fit would
+// be -0.8 (1 - roughness), and the read takes kRoughLobeTangent times it, leaning as the sheen's
+// read does past its centroid (rubber relMAE studio/outdoor with m_t = -k (1 - roughness), k 0.6
+// / 0.8 / 1.0 / 1.2 / 1.4 / 1.7: 0.031/0.023, 0.027/0.021, 0.024/0.019, 0.024/0.018,
+// 0.028/0.018, 0.035/0.018; 0.046/0.030 without the t term). Faded in over kRoughLobeFade (0.8-1: rubber 0.034/0.019; 0.9-1 leaves it
+// at 0.050/0.017); velvet 0.043/0.022 -> 0.038/0.021, matte_white studio 0.011 -> 0.010. Metals
+// read no moments and keep the prefiltered lobe.
+const vec2 kRoughLobeFade = vec2(0.8f, 0.9f);
+const float kRoughLobeTangent = 1.5f;
+vec3 roughLobeRadiance(DiffuseMoments m, float NoV, float perceptualRoughness) {
+    float smoothness = 1.0f - perceptualRoughness;
+    float mn = 0.557f + 0.26f * smoothness + 0.0775f * NoV;
+    float mt = -0.8f * kRoughLobeTangent * smoothness;
+    vec3 tangentMoment =
+        (m.moment - NoV * m.normalMoment) * inversesqrt(max(1.0f - NoV * NoV, 1e-6f));
+    return max(((12.0f * mn - 3.0f) / 5.0f) * m.irradiance +
+                   ((168.0f - 252.0f * mn) / 5.0f) * m.horizon + 4.0f * mt * tangentMoment,
+               vec3(0.0f));
+}
+
 // N, T, B: world-space shading frame (T along alphaX); V: unit direction toward the eye;
 // clearcoatGloss: the material's, the coat LUT's y axis.
 vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss) {
@@ -391,8 +420,9 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // Metals have no diffuse lobe: PBR_NO_DIFFUSE (surface_shading.glsl) makes this test a
     // constant and drops the three moment reads.
     vec3 broad = vec3(0.0f);
+    DiffuseMoments moments;
     if (maxComponent(p.diffuseColor) > 0.0f) {
-        DiffuseMoments moments = readDiffuseMoments(N, V);
+        moments = readDiffuseMoments(N, V);
         vec3 diffuse = burleyDiffuseRadiance(moments, NoV, p.perceptualRoughness, dfgDiffuse.z);
         if (p.subsurface > 0.0f)
             diffuse = mix(
@@ -411,6 +441,12 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     vec3 lobe = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy, lean);
     // Schlick's grazing part B lies beyond R toward the far horizon on rough lobes.
     vec3 grazing = grazingLobeRadiance(N, T, V, NoV, p.perceptualRoughness, lobe);
+    // The F0 A part of the roughest lobes from the diffuse moments (their maps are read anyway).
+#ifndef PBR_NO_DIFFUSE
+    if (maxComponent(p.diffuseColor) > 0.0f)
+        lobe = mix(lobe, roughLobeRadiance(moments, NoV, p.perceptualRoughness),
+                   smoothstep(kRoughLobeFade.x, kRoughLobeFade.y, p.perceptualRoughness));
+#endif
     vec3 specular = lobe * p.specularF0 * dfg.x + grazing * dfg.y;
     // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
     // uniform), so it takes the cosine-weighted irradiance around N.
