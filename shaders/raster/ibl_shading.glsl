@@ -160,6 +160,35 @@ vec2 lutCoord(float NoV, float y) {
     return vec2(NoV, (saturate(y) * (n - 1.0f) + 0.5f) / n);
 }
 
+// The horizon cuts the grazing part of a lobe about R off, so the lobe's mass lies nearer N
+// than R: at perceptual roughness 0.35 and NoV 0.1 (R 84.3 degrees from N) the F0 A part's
+// NoL-weighted mean direction is 60 degrees from N and the B part's 76.5 (quadrature of the
+// shared GGX; at 0.15, 77.2 and 81.5). The axis is moved toward N by the shift of the mean of a
+// Gaussian in angle, deviation sigma = kHorizonShiftScale alpha, about R and cut at the horizon:
+// sigma phi(z) / Phi(z), z = (pi / 2 - theta_R) / sigma (the inverse Mills ratio; Phi as the
+// logistic 1 / (1 + exp(-1.702 z)), within 0.01 of the normal's). It changes only the views
+// within a few sigma of grazing. Table relMAE studio/outdoor by kHorizonShiftScale (0: none):
+// rough_aluminium 0.154/0.089 at 0, 0.142/0.076 at 1.1, 0.141/0.068 at 1.25, 0.145/0.057 at
+// 1.4, 0.162/0.042 at 1.7, 0.189/0.060 at 2; car_paint 0.134/0.055, 0.130/0.053, 0.128/0.053,
+// 0.126/0.052, 0.122/0.052, 0.120/0.052; skin 0.032/0.021, 0.033/0.021, 0.034/0.022,
+// 0.035/0.022, 0.038/0.022, 0.041/0.023; red_plastic 0.047/0.027, 0.047/0.025, 0.047/0.025,
+// 0.047/0.025, 0.049/0.028, 0.052/0.031; table total 1.8433, 1.8060, 1.7933, 1.7828, 1.7843,
+// 1.8370. 1.25 raises no cell by more than 0.002 (skin studio +0.0018).
+const float kHorizonShiftScale = 1.25f;
+vec3 horizonShiftedAxis(vec3 N, vec3 R, float alpha) {
+    float sigma = max(kHorizonShiftScale * alpha, 1e-4f);
+    float cosR = clamp(dot(N, R), -1.0f, 1.0f);
+    float theta = acos(cosR);
+    float z = (0.5f * PI - theta) / sigma;
+    float density = 0.39894228f * exp(-0.5f * z * z);  // the unit normal's, 1 / sqrt(2 pi)
+    float above = 1.0f / (1.0f + exp(-1.702f * z));  // Phi(z): the share above the horizon
+    float shift = min(sigma * density / max(above, 1e-4f), theta);
+    vec3 u = R - N * cosR;
+    float len2 = dot(u, u);
+    if (len2 <= 1e-10f || shift <= 0.0f) return R;
+    return cos(theta - shift) * N + sin(theta - shift) * (u * inversesqrt(len2));
+}
+
 // The GGX lobe reflected about the normal distribution, seen in L ([3],
 // dOmega_h / dOmega_o = 1 / (4 |VoH|)): slopes along the plane of incidence map to L angles
 // 2 dx, slopes across it to 2 NoV dy, so the lobe in L is an ellipse, NoV times narrower across
@@ -176,6 +205,7 @@ const int kMaxLobeTaps = 8;
 vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alphaX, float alphaY,
                            vec3 dRdx, vec3 dRdy, float lean) {
     vec3 R = normalize(mix(N, reflect(-V, N), lean));
+    R = horizonShiftedAxis(N, R, sqrt(alphaX * alphaY));
     vec3 along = V - N * NoV;
     float len2 = dot(along, along);
     along = len2 > 1e-8f ? along * inversesqrt(len2) : T;
