@@ -11,8 +11,9 @@
 //     dominant direction of rough specular lobes (specularLean). (Its listing 26, the diffuse
 //     one, gave way to [6]: matte_white relMAE studio 0.048 -> 0.011.)
 // [6] Burley's diffuse lobe is a polynomial in l.v and (1 - NoL)^5: its integral is a sum of
-//     baked moments of the environment (shared/diffuse_moments.glsl); the HK lobe and sheen are
-//     read through the same maps by their NoL profile and centroid.
+//     baked moments of the environment (shared/diffuse_moments.glsl); the HK lobe is read
+//     through the same maps by its NoL profile, sheen as a prefiltered lobe matched to its
+//     centroid (sheenRadiance).
 // Includers define msTableTexel and include shared/bsdf.glsl first. PBR_NO_CLEARCOAT and
 // PBR_NO_TRANSMISSION leave out those lobes' code for materials without them (llvmpipe
 // executes both sides of a branch; raster/renderer.cpp compiles one program per variant).
@@ -124,13 +125,35 @@ vec3 subsurfaceDiffuseRadiance(DiffuseMoments m, float NoV, float perceptualRoug
            (lutAlbedo / (1.0f + (2.0f / 3.0f) * g));
 }
 
-// The irradiance along the sheen lobe's centroid (sheenCentroid), per pi.
-vec3 sheenIrradiance(vec3 N, vec3 T, vec3 V, float NoV) {
+// The sheen lobe (evalSheen, (1 - LoH)^5 NoL) per unit albedo, read from the prefiltered chain
+// as a GGX lobe about a direction beside its centroid. Its NoL-weighted mean direction
+// (sheenCentroid) is 0.88 long (quadrature: 0.879 at NoV 0.05, 0.868 at 0.5, 0.796 at 0.9), a
+// lobe far narrower than the cosine lobe of one irradiance read about it (mean cosine 2/3), which
+// the earlier read was: relMAE of velvet's sheen alone (baseColor 0, sheenTint 0, specular 0)
+// against 2048-spp traces, studio/outdoor, 0.707/0.314. The prefiltered lobe D(h) NoL about d
+// has mean cosine 0.918/0.867/0.815 at perceptual roughness 0.4/0.5/0.6, so the read takes the
+// roughness whose mean cosine is the centroid's length, linear through those points
+// (kSheenRoughness + kSheenRoughnessSlope (|c| - 0.867)): 0.368/0.119 (a fixed 0.3/0.4/0.45/0.5/
+// 0.65/0.8: 0.561/0.191, 0.414/0.121, 0.383/0.114, 0.377/0.118, 0.508/0.185, 0.588/0.246).
+// The direction leans from the centroid toward the horizon, its normal part scaled by
+// kSheenCentroidNormalScale: the centroid averages directions spread in azimuth along the far
+// horizon, which shortens its tangent part, while a lobe about d keeps its mass around d. Whole
+// velvet relMAE studio/outdoor (was 0.0894/0.0610): scale 1 0.0527/0.0221, 0.8 0.0424/0.0218,
+// 0.7 0.0394/0.0225, 0.6 0.0389/0.0242; at 0.7, kSheenRoughness 0.4 0.0488/0.0254 and 0.6
+// 0.0501/0.0310. A linear lobe a + b_n NoL + b_t (t.l) matching the same moments through E0 and
+// M0 measured 1.205/0.181 on the sheen alone: it weighs the side horizons, where the sheen is
+// ~0, as much as the far one. The chain's uniform environment gives 1: the furnace is unchanged.
+const float kSheenRoughness = 0.5f;
+const float kSheenRoughnessSlope = -1.96f;
+const float kSheenCentroidNormalScale = 0.7f;
+vec3 sheenRadiance(vec3 N, vec3 T, vec3 V, float NoV) {
     vec3 toward = V - N * NoV;
     float len2 = dot(toward, toward);
     toward = len2 > 1e-8f ? toward * inversesqrt(len2) : T;
     vec2 c = sheenCentroid(NoV);
-    return diffuseIrradiance(normalize(c.x * N + c.y * toward));
+    float roughness = kSheenRoughness + kSheenRoughnessSlope * (length(c) - 0.867f);
+    return prefilteredRadiance(normalize(kSheenCentroidNormalScale * c.x * N + c.y * toward),
+                               roughness);
 }
 
 // Texture coordinates of the LUTs' layout (lut_integrands.glsl): NoV at texel centres, rows at
@@ -138,6 +161,35 @@ vec3 sheenIrradiance(vec3 N, vec3 T, vec3 V, float NoV) {
 vec2 lutCoord(float NoV, float y) {
     float n = float(textureSize(uDfgLut, 0).y);
     return vec2(NoV, (saturate(y) * (n - 1.0f) + 0.5f) / n);
+}
+
+// The horizon cuts the grazing part of a lobe about R off, so the lobe's mass lies nearer N
+// than R: at perceptual roughness 0.35 and NoV 0.1 (R 84.3 degrees from N) the F0 A part's
+// NoL-weighted mean direction is 60 degrees from N and the B part's 76.5 (quadrature of the
+// shared GGX; at 0.15, 77.2 and 81.5). The axis is moved toward N by the shift of the mean of a
+// Gaussian in angle, deviation sigma = kHorizonShiftScale alpha, about R and cut at the horizon:
+// sigma phi(z) / Phi(z), z = (pi / 2 - theta_R) / sigma (the inverse Mills ratio; Phi as the
+// logistic 1 / (1 + exp(-1.702 z)), within 0.01 of the normal's). It changes only the views
+// within a few sigma of grazing. Table relMAE studio/outdoor by kHorizonShiftScale (0: none):
+// rough_aluminium 0.154/0.089 at 0, 0.142/0.076 at 1.1, 0.141/0.068 at 1.25, 0.145/0.057 at
+// 1.4, 0.162/0.042 at 1.7, 0.189/0.060 at 2; car_paint 0.134/0.055, 0.130/0.053, 0.128/0.053,
+// 0.126/0.052, 0.122/0.052, 0.120/0.052; skin 0.032/0.021, 0.033/0.021, 0.034/0.022,
+// 0.035/0.022, 0.038/0.022, 0.041/0.023; red_plastic 0.047/0.027, 0.047/0.025, 0.047/0.025,
+// 0.047/0.025, 0.049/0.028, 0.052/0.031; table total 1.8433, 1.8060, 1.7933, 1.7828, 1.7843,
+// 1.8370. 1.25 raises no cell by more than 0.002 (skin studio +0.0018).
+const float kHorizonShiftScale = 1.25f;
+vec3 horizonShiftedAxis(vec3 N, vec3 R, float alpha) {
+    float sigma = max(kHorizonShiftScale * alpha, 1e-4f);
+    float cosR = clamp(dot(N, R), -1.0f, 1.0f);
+    float theta = acos(cosR);
+    float z = (0.5f * PI - theta) / sigma;
+    float density = 0.39894228f * exp(-0.5f * z * z);  // the unit normal's, 1 / sqrt(2 pi)
+    float above = 1.0f / (1.0f + exp(-1.702f * z));  // Phi(z): the share above the horizon
+    float shift = min(sigma * density / max(above, 1e-4f), theta);
+    vec3 u = R - N * cosR;
+    float len2 = dot(u, u);
+    if (len2 <= 1e-10f || shift <= 0.0f) return R;
+    return cos(theta - shift) * N + sin(theta - shift) * (u * inversesqrt(len2));
 }
 
 // The GGX lobe reflected about the normal distribution, seen in L ([3],
@@ -156,6 +208,7 @@ const int kMaxLobeTaps = 8;
 vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alphaX, float alphaY,
                            vec3 dRdx, vec3 dRdy, float lean) {
     vec3 R = normalize(mix(N, reflect(-V, N), lean));
+    R = horizonShiftedAxis(N, R, sqrt(alphaX * alphaY));
     vec3 along = V - N * NoV;
     float len2 = dot(along, along);
     along = len2 > 1e-8f ? along * inversesqrt(len2) : T;
@@ -315,24 +368,77 @@ float anisotropicAlbedoRoughness(vec3 T, vec3 B, vec3 V, float alphaX, float alp
 }
 
 // A rough GGX lobe, cut by the horizon and masked toward it, leans from R toward N: Frostbite's
-// fitted dominant direction [5, listing 22], lean = (1 - a)(sqrt(1 - a) + a) for GGX alpha a.
-// Fitted for F = 1, it fits the F0 A part of the split sum, not Schlick's grazing B part, which
-// leans the other way, so it is weighted by (F0 A / (F0 A + B))^2, faded in between perceptual
-// roughness 0.5 and 0.7 (the sharper lobes, read as ellipses, lost accuracy with it) and taken
-// kSpecularLeanStrength of the way. Measured relMAE studio/outdoor:
-//   unweighted, every roughness: rough_aluminium 0.219/0.172 -> 0.186/0.076, but copper
-//     0.212/0.056 -> 0.240/0.067, polished_gold 0.136/0.070 -> 0.166/0.078, rubber 0.085/0.091
-//     -> 0.126/0.067;
-//   as here at strength 1 / 0.75 / 0.5: rough_aluminium 0.181/0.112, 0.186/0.127, 0.194/0.142;
-//     rubber 0.091/0.049, 0.086/0.053, 0.085/0.065; velvet (0.125/0.088) 0.136/0.097,
-//     0.133/0.094, 0.129/0.090; matte_white (0.049/0.024) 0.049/0.020, 0.049/0.021,
-//     0.050/0.022; the presets below roughness 0.5 unchanged. 0.5 keeps velvet within a few
-//     thousandths of where it was.
-const float kSpecularLeanStrength = 0.5f;
-float specularLean(float alpha, float perceptualRoughness, float f0A, float B) {
+// fitted dominant direction [5, listing 22], lean = (1 - a)(sqrt(1 - a) + a) for GGX alpha a,
+// faded in between perceptual roughness 0.5 and 0.7 (the sharper lobes, read as ellipses, lost
+// accuracy with it). It is the direction of the F0 A part of the split sum alone: Schlick's
+// grazing B part is read apart (grazingLobeRadiance), so the lean is taken the whole way.
+// Earlier, with one read for both parts, the lean was weighted by (F0 A / (F0 A + B))^2 and
+// taken half way (strength 1 / 0.75 / 0.5 then: rough_aluminium 0.181/0.112, 0.186/0.127,
+// 0.194/0.142; rubber 0.091/0.049, 0.086/0.053, 0.085/0.065; unweighted at every roughness,
+// copper 0.212/0.056 -> 0.240/0.067 and polished_gold 0.136/0.070 -> 0.166/0.078). With B
+// apart (relMAE studio/outdoor, was rough_aluminium 0.165/0.118, rubber 0.064/0.059, velvet
+// 0.039/0.023): unweighted strength 0.5 rubber 0.054/0.049; 0.75 0.052/0.027; 1 rough_aluminium
+// 0.152/0.089, rubber 0.052/0.018, velvet 0.044/0.022; 1.25 rough_aluminium 0.149, rubber
+// studio 0.061, velvet studio 0.047.
+float specularLean(float alpha, float perceptualRoughness) {
     float lean = (1.0f - alpha) * (sqrt(1.0f - alpha) + alpha);
-    float weight = sqr(f0A / max(f0A + B, 1e-6f)) * smoothstep(0.5f, 0.7f, perceptualRoughness);
-    return mix(1.0f, lean, kSpecularLeanStrength * weight);
+    return mix(1.0f, lean, smoothstep(0.5f, 0.7f, perceptualRoughness));
+}
+
+// The radiance of Schlick's grazing part B = int f_GGX(F = 1) (1 - VoH)^5 NoL of a rough lobe.
+// Its NoL-weighted mean direction lies 67-70 degrees from N away from V, 0.87-0.97 long, at every
+// roughness from 0.5 to 1 and every NoV (quadrature of the shared GGX, height-correlated G: at
+// roughness 0.9 and NoV 0.5 it is 68 degrees, R 60, the F0 A part 8), beyond R toward the far
+// horizon, like the sheen (sheenRadiance): it is read there, as a prefiltered lobe kGrazingAngle
+// from N at kGrazingRoughness, faded in over kGrazingFade (below it B lies about R and keeps the
+// GGX lobe's read). Against a 2048-spp trace of the B part alone (specular 0, baseColor 0, sheen
+// 0; studio), velvet/rubber relMAE 1.021/1.203 with B read in the GGX lobe (2x bright at the
+// rim); angle/roughness 62/0.45 0.540/0.508, 68/0.45 0.380/0.324, 74/0.35 0.495/0.451, 74/0.45
+// 0.302/0.257, 74/0.55 0.282/0.299, 80/0.45 0.375/0.361; the whole table's total, 74/0.45 1.8762,
+// 74/0.5 1.8817, the sheen's own read 1.9148. Fade 0.4-0.6 (table total 1.8762; 0.3-0.5 1.8792,
+// red_plastic outdoor 0.027 -> 0.030; 0.2-0.5 1.8999; 0.5-0.7 1.8758, skin studio 0.032 ->
+// 0.035). The chain's uniform environment gives 1: the furnace is unchanged.
+const float kGrazingAngle = 1.2915f;  // 74 degrees
+const float kGrazingRoughness = 0.45f;
+const vec2 kGrazingFade = vec2(0.4f, 0.6f);
+vec3 grazingLobeRadiance(vec3 N, vec3 T, vec3 V, float NoV, float perceptualRoughness,
+                         vec3 lobe) {
+    float w = smoothstep(kGrazingFade.x, kGrazingFade.y, perceptualRoughness);
+    if (w <= 0.0f) return lobe;
+    vec3 toward = V - N * NoV;
+    float len2 = dot(toward, toward);
+    toward = len2 > 1e-8f ? toward * inversesqrt(len2) : T;
+    vec3 d = cos(kGrazingAngle) * N - sin(kGrazingAngle) * toward;
+    return mix(lobe, prefilteredRadiance(d, kGrazingRoughness), w);
+}
+
+// The F0 A part of the roughest GGX lobes, int f_GGX(F = 1) (1 - (1 - VoH)^5) NoL, is near
+// diffuse and wider than a cosine: its NoL-weighted mean direction is 0.57-0.67 long (a cosine
+// lobe's is 2/3, the widest lobe of the prefiltered chain), within 17 degrees of N (quadrature of
+// the shared GGX: at roughness 0.9 and NoV 0.5 (0.629 n, -0.087 t), t the unit tangent toward
+// V; at roughness 1 (0.611 n, 0.005 t)). It is read as the lobe (a + b (1 - NoL)^5 + c (t.l))
+// NoL, whose zeroth and first moments are those, through the diffuse moments [6]: with
+// int NoL = pi, int NoL (1 - NoL)^5 = pi / 21, their n-moments 2 pi / 3 and pi / 84 and int NoL
+// (t.l)^2 = pi / 4, per pi and unit albedo (12 m_n - 3) / 5 E0 + (168 - 252 m_n) / 5 E_F +
+// 4 m_t t.M0 (1 under a uniform environment). m_n is a fit over roughness 0.8-1 and NoV
+// (0.557 + 0.26 (1 - roughness) + 0.0775 NoV, within 0.01 of the quadrature); m_t's fit would
+// be -0.8 (1 - roughness), and the read takes kRoughLobeTangent times it, leaning as the sheen's
+// read does past its centroid (rubber relMAE studio/outdoor with m_t = -k (1 - roughness), k 0.6
+// / 0.8 / 1.0 / 1.2 / 1.4 / 1.7: 0.031/0.023, 0.027/0.021, 0.024/0.019, 0.024/0.018,
+// 0.028/0.018, 0.035/0.018; 0.046/0.030 without the t term). Faded in over kRoughLobeFade (0.8-1: rubber 0.034/0.019; 0.9-1 leaves it
+// at 0.050/0.017); velvet 0.043/0.022 -> 0.038/0.021, matte_white studio 0.011 -> 0.010. Metals
+// read no moments and keep the prefiltered lobe.
+const vec2 kRoughLobeFade = vec2(0.8f, 0.9f);
+const float kRoughLobeTangent = 1.5f;
+vec3 roughLobeRadiance(DiffuseMoments m, float NoV, float perceptualRoughness) {
+    float smoothness = 1.0f - perceptualRoughness;
+    float mn = 0.557f + 0.26f * smoothness + 0.0775f * NoV;
+    float mt = -0.8f * kRoughLobeTangent * smoothness;
+    vec3 tangentMoment =
+        (m.moment - NoV * m.normalMoment) * inversesqrt(max(1.0f - NoV * NoV, 1e-6f));
+    return max(((12.0f * mn - 3.0f) / 5.0f) * m.irradiance +
+                   ((168.0f - 252.0f * mn) / 5.0f) * m.horizon + 4.0f * mt * tangentMoment,
+               vec3(0.0f));
 }
 
 // N, T, B: world-space shading frame (T along alphaX); V: unit direction toward the eye;
@@ -349,15 +455,16 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // x: sheen albedo (the same in every row), w: the Burley albedo's Fw-weighted part.
     vec4 coatLut = texture(uCoatLut, lutCoord(NoV, p.perceptualRoughness));
 
-    // Diffuse: Burley's and the HK lobe from the moments [6]; sheen as its albedo x the
-    // irradiance along its centroid.
+    // Diffuse: Burley's and the HK lobe from the moments [6]; sheen as its albedo x a
+    // prefiltered lobe beside its centroid.
     vec4 dfgDiffuse = texture(uDfgLut, lutCoord(NoV, p.perceptualRoughness));
     // The near-diffuse lobes under a clearcoat: Burley/HK diffuse, sheen and multiple scattering.
     // Metals have no diffuse lobe: PBR_NO_DIFFUSE (surface_shading.glsl) makes this test a
     // constant and drops the three moment reads.
     vec3 broad = vec3(0.0f);
+    DiffuseMoments moments;
     if (maxComponent(p.diffuseColor) > 0.0f) {
-        DiffuseMoments moments = readDiffuseMoments(N, V);
+        moments = readDiffuseMoments(N, V);
         vec3 diffuse = burleyDiffuseRadiance(moments, NoV, p.perceptualRoughness, dfgDiffuse.z);
         if (p.subsurface > 0.0f)
             diffuse = mix(
@@ -367,15 +474,22 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
         broad = p.diffuseColor * diffuse;
     }
     if (maxComponent(p.sheenColor) > 0.0f)
-        broad += p.sheenColor * coatLut.x * sheenIrradiance(N, T, V, NoV);
+        broad += p.sheenColor * coatLut.x * sheenRadiance(N, T, V, NoV);
 
     // GGX specular [1] and its multiple-scattering lobe [2].
     vec3 dRdx = dFdx(R), dRdy = dFdy(R);
     // The GGX lobe's radiance, also the transmissive dielectric's reflection (same alphas).
-    float lean = specularLean(sqrt(p.alphaX * p.alphaY), p.perceptualRoughness,
-                              luminance(p.specularF0) * dfg.x, dfg.y);
+    float lean = specularLean(sqrt(p.alphaX * p.alphaY), p.perceptualRoughness);
     vec3 lobe = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy, lean);
-    vec3 specular = lobe * (p.specularF0 * dfg.x + dfg.y);
+    // Schlick's grazing part B lies beyond R toward the far horizon on rough lobes.
+    vec3 grazing = grazingLobeRadiance(N, T, V, NoV, p.perceptualRoughness, lobe);
+    // The F0 A part of the roughest lobes from the diffuse moments (their maps are read anyway).
+#ifndef PBR_NO_DIFFUSE
+    if (maxComponent(p.diffuseColor) > 0.0f)
+        lobe = mix(lobe, roughLobeRadiance(moments, NoV, p.perceptualRoughness),
+                   smoothstep(kRoughLobeFade.x, kRoughLobeFade.y, p.perceptualRoughness));
+#endif
+    vec3 specular = lobe * p.specularF0 * dfg.x + grazing * dfg.y;
     // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
     // uniform), so it takes the cosine-weighted irradiance around N.
     if (p.energyCompensation)
@@ -439,8 +553,9 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     float keep = 1.0f - p.clearcoat * CLEARCOAT_F0;
     float lose = p.clearcoat * (1.0f - CLEARCOAT_F0);
     float coatSpecular = texture(uCoatLut, lutCoord(NoV, albedoRoughness)).z;
-    vec3 specularKept = lobe * (keep * (p.specularF0 * dfg.x + dfg.y) -
-                                lose * (p.specularF0 * (dfg.y - coatSpecular) + coatSpecular));
+    // The F0 parts in the GGX lobe's read, the rest (Fw-weighted, grazing) in B's.
+    vec3 specularKept = lobe * (p.specularF0 * (keep * dfg.x - lose * (dfg.y - coatSpecular))) +
+                        grazing * (keep * dfg.y - lose * coatSpecular);
     float broadKept = keep - lose * coatLut.w / max(dfgDiffuse.z, 1e-6f);
     return coat + broadKept * broad + p.specularWeight * specularKept +
            (1.0f - p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV)) * dielectric;
