@@ -21,6 +21,7 @@
 #define PBR_RASTER_IBL_SHADING_GLSL
 
 #include "../shared/diffuse_moments.glsl"
+#include "lobe_fades.glsl"
 
 uniform samplerCube uPrefiltered;
 uniform samplerCube uIrradiance;  // E(n) / pi
@@ -400,7 +401,6 @@ float specularLean(float alpha, float perceptualRoughness) {
 // 0.035). The chain's uniform environment gives 1: the furnace is unchanged.
 const float kGrazingAngle = 1.2915f;  // 74 degrees
 const float kGrazingRoughness = 0.45f;
-const vec2 kGrazingFade = vec2(0.4f, 0.6f);
 vec3 grazingLobeRadiance(vec3 N, vec3 T, vec3 V, float NoV, float perceptualRoughness,
                          vec3 lobe) {
     float w = smoothstep(kGrazingFade.x, kGrazingFade.y, perceptualRoughness);
@@ -425,10 +425,10 @@ vec3 grazingLobeRadiance(vec3 N, vec3 T, vec3 V, float NoV, float perceptualRoug
 // be -0.8 (1 - roughness), and the read takes kRoughLobeTangent times it, leaning as the sheen's
 // read does past its centroid (rubber relMAE studio/outdoor with m_t = -k (1 - roughness), k 0.6
 // / 0.8 / 1.0 / 1.2 / 1.4 / 1.7: 0.031/0.023, 0.027/0.021, 0.024/0.019, 0.024/0.018,
-// 0.028/0.018, 0.035/0.018; 0.046/0.030 without the t term). Faded in over kRoughLobeFade (0.8-1: rubber 0.034/0.019; 0.9-1 leaves it
-// at 0.050/0.017); velvet 0.043/0.022 -> 0.038/0.021, matte_white studio 0.011 -> 0.010. Metals
-// read no moments and keep the prefiltered lobe.
-const vec2 kRoughLobeFade = vec2(0.8f, 0.9f);
+// 0.028/0.018, 0.035/0.018; 0.046/0.030 without the t term). Faded in over kRoughLobeFade
+// (0.8-1: rubber 0.034/0.019; 0.9-1 leaves it at 0.050/0.017); velvet 0.043/0.022 ->
+// 0.038/0.021, matte_white studio 0.011 -> 0.010. Metals read no moments and keep the
+// prefiltered lobe.
 const float kRoughLobeTangent = 1.5f;
 vec3 roughLobeRadiance(DiffuseMoments m, float NoV, float perceptualRoughness) {
     float smoothness = 1.0f - perceptualRoughness;
@@ -482,9 +482,15 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     float lean = specularLean(sqrt(p.alphaX * p.alphaY), p.perceptualRoughness);
     vec3 lobe = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy, lean);
     // Schlick's grazing part B lies beyond R toward the far horizon on rough lobes.
+    // PBR_NO_GRAZING_LOBE, PBR_NO_ROUGH_LOBE: the renderer's variants for a roughness at or
+    // below the fade's start (lobe_fades.glsl), where the weight is 0.
+#ifdef PBR_NO_GRAZING_LOBE
+    vec3 grazing = lobe;
+#else
     vec3 grazing = grazingLobeRadiance(N, T, V, NoV, p.perceptualRoughness, lobe);
+#endif
     // The F0 A part of the roughest lobes from the diffuse moments (their maps are read anyway).
-#ifndef PBR_NO_DIFFUSE
+#if !defined(PBR_NO_DIFFUSE) && !defined(PBR_NO_ROUGH_LOBE)
     if (maxComponent(p.diffuseColor) > 0.0f)
         lobe = mix(lobe, roughLobeRadiance(moments, NoV, p.perceptualRoughness),
                    smoothstep(kRoughLobeFade.x, kRoughLobeFade.y, p.perceptualRoughness));

@@ -16,6 +16,11 @@
 
 namespace pbr::raster {
 
+namespace fades {
+using glm::vec2;
+#include "raster/lobe_fades.glsl"
+}  // namespace fades
+
 struct Renderer::Target {
     int width = 0, height = 0, samples = 0;
     gl::Renderbuffer color, depth;  // multisampled
@@ -143,7 +148,7 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p, bool s
     // A lobe whose weight is exactly 0 is compiled out (surface_shading.glsl sets it to that
     // same 0, so the image does not change): llvmpipe runs both sides of a branch for a SIMD
     // batch, and the unused transmission, clearcoat, sheen and subsurface code was a third of
-    // the shading.
+    // the shading. A roughness slider crosses a fade's start at most twice (a compile each).
     const bool lambert = p.model == shading::MATERIAL_MODEL_LAMBERT;
     std::vector<std::string> defines;
     if (lambert) defines.push_back("PBR_LAMBERT");
@@ -153,6 +158,11 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p, bool s
     if (!lambert && p.sheenColor == glm::vec3(0.0f)) defines.push_back("PBR_NO_SHEEN");
     if (!lambert && p.subsurface == 0.0f) defines.push_back("PBR_NO_SUBSURFACE");
     if (!lambert && !p.energyCompensation) defines.push_back("PBR_NO_ENERGY_COMPENSATION");
+    // Rough-lobe reads whose fade (smoothstep) has not started at this roughness.
+    if (!lambert && p.perceptualRoughness <= fades::kGrazingFade.x)
+        defines.push_back("PBR_NO_GRAZING_LOBE");
+    if (!lambert && p.perceptualRoughness <= fades::kRoughLobeFade.x)
+        defines.push_back("PBR_NO_ROUGH_LOBE");
     std::string key = sphere ? "sphere " : "mesh ";
     for (const std::string& define : defines) key += define + " ";
     auto it = shadingVariants_.find(key);

@@ -1,0 +1,14 @@
+// lobe_fades.glsl — the perceptual-roughness ranges over which ibl_shading.glsl fades in its reads
+// for rough lobes (the measurements that chose them are next to their use there). The renderer
+// reads the same file (src/raster/renderer.cpp) to compile a read out for a material below its
+// range, where its weight is exactly 0: llvmpipe runs both sides of a branch, and the grazing
+// read cost red_plastic's frame a prefiltered lookup per pixel it then discarded.
+#ifndef PBR_RASTER_LOBE_FADES_GLSL
+#define PBR_RASTER_LOBE_FADES_GLSL
+
+// Schlick's grazing part B read toward the far horizon (grazingLobeRadiance).
+const vec2 kGrazingFade = vec2(0.4f, 0.6f);
+// The F0 A part of the roughest lobes from the diffuse moments (roughLobeRadiance).
+const vec2 kRoughLobeFade = vec2(0.8f, 0.9f);
+
+#endif  // PBR_RASTER_LOBE_FADES_GLSL
