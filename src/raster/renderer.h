@@ -49,8 +49,8 @@ struct FrameTargets {
 };
 
 // A framebuffer's sample positions in [0, 1)^2 of the pixel (one sample at the centre without
-// MSAA): the rays the sphere impostor tests for coverage. At most 32, the bits of the GLSL
-// coverage word sphere.frag's count would fill.
+// MSAA): the rays the sphere impostor tests for coverage. At most 32, the length of
+// sphere.frag's uSamplePositions.
 struct SamplePattern {
     static constexpr int kMaxSamples = 32;
     int count = 1;
