@@ -6,8 +6,9 @@
 #ifndef PBR_IBL_CUBE_FACE_GLSL
 #define PBR_IBL_CUBE_FACE_GLSL
 
-vec3 cubeFaceDirection(int face, vec2 st) {
-    vec2 ab = 2.0f * st - 1.0f;
+// The unnormalized direction (on the plane at distance 1) through face coordinates
+// (a, b) = 2 (s, t) - 1: linear in (a, b), so a sum can step along a row by adding.
+vec3 cubeFacePoint(int face, vec2 ab) {
     float a = ab.x;
     float b = ab.y;
     vec3 d;
@@ -23,8 +24,10 @@ vec3 cubeFaceDirection(int face, vec2 st) {
         d = vec3(a, -b, 1.0f);
     else
         d = vec3(-a, -b, -1.0f);
-    return normalize(d);
+    return d;
 }
+
+vec3 cubeFaceDirection(int face, vec2 st) { return normalize(cubeFacePoint(face, 2.0f * st - 1.0f)); }
 
 // Solid angle of one texel of a cube face of size n, at the face centre: the pixel footprint
 // Omega_p of filtered importance sampling (Krivanek & Colbert 2008, eq. 13, 4 pi / (6 n^2)).

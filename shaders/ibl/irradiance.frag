@@ -28,24 +28,25 @@ void main() {
     vec3 N = cubeFaceDirection(atlas.face, atlasFaceCoords(atlas, uSize));
     vec3 sum = vec3(0.0f), moment = vec3(0.0f), horizonMoment = vec3(0.0f);
     float horizon = 0.0f;
-    for (int y = 0; y < 6 * uTableSize; ++y) {
-        ivec2 row = tableRow(y);
-        for (int x0 = 0; x0 < uTableSize; x0 += TEXEL_RUN) {
-          int x1 = texelRunEnd(N, x0, y);
-          for (int x = x0; x < x1; ++x) {
-            vec4 texel = tableDirection(row.x, row.y + x);
-            float NoL = dot(N, texel.xyz);
+    for (int face = 0; face < 6; ++face)
+      for (int j = 0; j < uTableSize; ++j) {
+        TableRow row = tableRow(face, j);
+        ivec2 span = aboveHorizon(N, row);
+        for (int x = span.x; x < span.y; ++x) {
+            vec3 d = row.d0 + float(x) * row.dx;
+            vec3 L = d * inversesqrt(dot(d, d));
+            float NoL = dot(N, L);
             if (NoL <= 0.0f) continue;
-            vec3 radiance = tableRadiance(row.x, row.y + x) * (NoL * texel.w);
+            vec4 texel = tableEntry(row.block, row.start + x);
+            vec3 radiance = texel.rgb * (NoL * texel.w);
             float horizonWeight = pow5(1.0f - NoL);
             float lum = luminance(radiance);
             sum += radiance;
             horizon += lum * horizonWeight;
-            moment += lum * texel.xyz;
-            horizonMoment += (lum * horizonWeight) * texel.xyz;
-          }
+            moment += lum * L;
+            horizonMoment += (lum * horizonWeight) * L;
         }
-    }
+      }
     outIrradiance = vec4(sum * INV_PI, 1.0f);
     outIrradianceMoment = vec4(moment * INV_PI, horizon * INV_PI);
     outHorizonMoment = vec4(horizonMoment * INV_PI, 1.0f);

@@ -31,6 +31,9 @@ out vec4 fragColor;
 // texel (D_GGX reads only NoH^2).
 float halfVectorNoH(float NoL) { return sqrt(0.5f + 0.5f * NoL); }
 
+// D(h) NoL, the weight per solid angle of both paths below.
+float lobeWeight(float NoL, float alpha) { return D_GGX(halfVectorNoH(NoL), alpha) * NoL; }
+
 void main() {
     AtlasTexel atlas = atlasTexel(ivec2(gl_FragCoord.xy), int(uSize));
     if (atlas.face < 0) discard;
@@ -45,20 +48,20 @@ void main() {
         // The same weights as the sampled estimate: D(h) NoL per solid angle (V = N).
         vec3 total = vec3(0.0f);
         float totalWeight = 0.0f;
-        for (int y = 0; y < 6 * uTableSize; ++y) {
-            ivec2 row = tableRow(y);
-            for (int x0 = 0; x0 < uTableSize; x0 += TEXEL_RUN) {
-              int x1 = texelRunEnd(N, x0, y);
-              for (int x = x0; x < x1; ++x) {
-                vec4 texel = tableDirection(row.x, row.y + x);
-                float NoL = dot(N, texel.xyz);
-                if (NoL <= 0.0f) continue;
-                float w = D_GGX(halfVectorNoH(NoL), alpha) * NoL * texel.w;
-                total += tableRadiance(row.x, row.y + x) * w;
+        for (int face = 0; face < 6; ++face)
+          for (int j = 0; j < uTableSize; ++j) {
+            TableRow row = tableRow(face, j);
+            ivec2 span = aboveHorizon(N, row);
+            for (int x = span.x; x < span.y; ++x) {
+                vec3 d = row.d0 + float(x) * row.dx;
+                float NoD = dot(N, d);
+                if (NoD <= 0.0f) continue;
+                vec4 texel = tableEntry(row.block, row.start + x);
+                float w = lobeWeight(NoD * inversesqrt(dot(d, d)), alpha) * texel.w;
+                total += texel.rgb * w;
                 totalWeight += w;
-              }
             }
-        }
+          }
         fragColor = vec4(total / max(totalWeight, 1e-30f), 1.0f);
         return;
     }
@@ -101,24 +104,23 @@ void main() {
     // brighter than the surroundings): summed over every texel of the coarse mip, as the exact
     // path does, skipping the window's texels.
     if (uTail != 0) {
-        for (int y = 0; y < 6 * uTableSize; ++y) {
-            ivec2 row = tableRow(y);
-            for (int x0 = 0; x0 < uTableSize; x0 += TEXEL_RUN) {
-              int x1 = texelRunEnd(N, x0, y);
-              for (int x = x0; x < x1; ++x) {
-                vec4 texel = tableDirection(row.x, row.y + x);
-                vec3 L = texel.xyz;
-                float NoL = dot(N, L);
-                if (NoL <= 0.0f) continue;
-                // Inside the window: its point on the tangent plane, (LoT, LoB) / NoL, has
-                // both coordinates within halfWidth (NoL > 0, so no division is needed).
-                if (max(abs(dot(L, T)), abs(dot(L, B))) <= halfWidth * NoL) continue;
-                float w = D_GGX(halfVectorNoH(NoL), alpha) * NoL * texel.w;
-                sum += tableRadiance(row.x, row.y + x) * w;
+        for (int face = 0; face < 6; ++face)
+          for (int j = 0; j < uTableSize; ++j) {
+            TableRow row = tableRow(face, j);
+            ivec2 span = aboveHorizon(N, row);
+            for (int x = span.x; x < span.y; ++x) {
+                vec3 d = row.d0 + float(x) * row.dx;
+                float NoD = dot(N, d);
+                if (NoD <= 0.0f) continue;
+                // Inside the window: its point on the tangent plane, (DoT, DoB) / NoD, has both
+                // coordinates within halfWidth (NoD > 0, so no division is needed).
+                if (max(abs(dot(d, T)), abs(dot(d, B))) <= halfWidth * NoD) continue;
+                vec4 texel = tableEntry(row.block, row.start + x);
+                float w = lobeWeight(NoD * inversesqrt(dot(d, d)), alpha) * texel.w;
+                sum += texel.rgb * w;
                 weight += w;
-              }
             }
-        }
+          }
     }
     fragColor = vec4(sum / max(weight, 1e-30f), 1.0f);
 }

@@ -120,17 +120,17 @@ void drawFaceAtlas(GLuint fbo, GLuint cube, int level, int size, const gl::Progr
     drawFaceAtlas(fbo, {cube}, level, size, program);
 }
 
-// One cube mip as texel_table.frag's two n x 6n tables (RGBA32F: the directions need the
-// precision, and the radiance is an exact copy of the half-float texels).
+// One cube mip as texel_table.frag's n x 6n table (RGBA32F: the radiance is an exact copy of the
+// half-float texels, and the solid angles need the precision).
 struct TexelTable {
-    gl::Texture directions, radiance, runCones;
+    gl::Texture radiance;
     gl::Buffer blocks;  // texel_table.glsl's three uniform blocks
     int size = 0;
 };
 
-// texel_table.glsl's block layout: faces 2b, 2b + 1 per block, directions then radiance.
+// texel_table.glsl's block layout: faces 2b, 2b + 1 per block.
 constexpr int kTableBlockEntries = 2048;
-constexpr GLsizeiptr kTableBlockBytes = 2 * kTableBlockEntries * 16;
+constexpr GLsizeiptr kTableBlockBytes = kTableBlockEntries * 16;
 
 gl::Texture tableTexture(int width, int height) {
     gl::Texture texture = gl::createTexture(GL_TEXTURE_2D);
@@ -150,15 +150,9 @@ TexelTable makeTexelTable(const gl::Program& program, GLuint cube, int level, in
                     1);
     TexelTable table;
     table.size = size;
-    table.directions = tableTexture(size, 6 * size);
     table.radiance = tableTexture(size, 6 * size);
-    table.runCones = tableTexture(size, 6 * size);
     gl::Framebuffer fbo = gl::createFramebuffer();
-    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, table.directions.id(), 0);
-    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT1, table.radiance.id(), 0);
-    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT2, table.runCones.id(), 0);
-    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-    glNamedFramebufferDrawBuffers(fbo.id(), 3, buffers);
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, table.radiance.id(), 0);
     GLint previous = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
@@ -178,24 +172,16 @@ TexelTable makeTexelTable(const gl::Program& program, GLuint cube, int level, in
     const GLsizei bytes = 2 * size * size * 16;
     for (int b = 0; b < 3; ++b) {
         GLintptr offset = b * kTableBlockBytes;
-        glGetTextureSubImage(table.directions.id(), 0, 0, 2 * b * size, 0, size, 2 * size, 1,
-                             GL_RGBA, GL_FLOAT, bytes, reinterpret_cast<void*>(offset));
         glGetTextureSubImage(table.radiance.id(), 0, 0, 2 * b * size, 0, size, 2 * size, 1, GL_RGBA,
-                             GL_FLOAT, bytes,
-                             reinterpret_cast<void*>(offset + kTableBlockBytes / 2));
+                             GL_FLOAT, bytes, reinterpret_cast<void*>(offset));
     }
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     return table;
 }
 
-// Binds `table` for a program that includes texel_table.glsl (unit 3, blocks 0 to 2).
-void setTexelTableUnits(const gl::Program& program) {
-    program.set("uTexelRunCones", 3);
-}
+// Binds `table` for a program that includes texel_table.glsl (blocks 0 to 2).
 void useTexelTable(const gl::Program& program, const TexelTable& table) {
-    setTexelTableUnits(program);
     program.set("uTableSize", table.size);
-    glBindTextureUnit(3, table.runCones.id());
     for (GLuint b = 0; b < 3; ++b)
         glBindBufferRange(GL_UNIFORM_BUFFER, b, table.blocks.id(),
                           static_cast<GLintptr>(b) * kTableBlockBytes, kTableBlockBytes);
@@ -339,9 +325,6 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
     };
     prefilter_.use();
     prefilter_.set("uEnvCube", 0);
-    // The table's samplers must name their own units even in the levels that do not read them
-    // (a cube and a 2D sampler on one unit make the draw fail).
-    setTexelTableUnits(prefilter_);
     glBindTextureUnit(0, maps.cube.id());
     prefilter_.set("uSourceSize", static_cast<float>(settings.cubeSize));
     prefilter_.set("uSourceMaxLod", static_cast<float>(cubeLevels - 1));
