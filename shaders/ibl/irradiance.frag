@@ -28,9 +28,10 @@ void main() {
     vec3 N = cubeFaceDirection(atlas.face, atlasFaceCoords(atlas, uSize));
     vec3 sum = vec3(0.0f), moment = vec3(0.0f), horizonMoment = vec3(0.0f);
     float horizon = 0.0f;
-    for (int face = 0; face < 6; ++face)
+    for (int face = 0; face < 6; ++face) {
+      TableFace tf = tableFace(face);
       for (int j = 0; j < uTableSize; ++j) {
-        TableRow row = tableRow(face, j);
+        TableRow row = tableRow(tf, j);
         ivec2 span = aboveHorizon(N, row);
         for (int x = span.x; x < span.y; ++x) {
             vec3 d = row.d0 + float(x) * row.dx;
@@ -47,6 +48,7 @@ void main() {
             horizonMoment += (lum * horizonWeight) * L;
         }
       }
+    }
     outIrradiance = vec4(sum * INV_PI, 1.0f);
     outIrradianceMoment = vec4(moment * INV_PI, horizon * INV_PI);
     outHorizonMoment = vec4(horizonMoment * INV_PI, 1.0f);

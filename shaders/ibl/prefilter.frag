@@ -34,6 +34,29 @@ float halfVectorNoH(float NoL) { return sqrt(0.5f + 0.5f * NoL); }
 // D(h) NoL, the weight per solid angle of both paths below.
 float lobeWeight(float NoL, float alpha) { return D_GGX(halfVectorNoH(NoL), alpha) * NoL; }
 
+// The columns [x, y) of `row` that lie inside the square window (each of |DoT|, |DoB| <= h NoD
+// is two half-lines in the column, as N.d is linear in it), shrunk by one column at each end
+// against rounding: the tail steps over them instead of visiting and rejecting them (the window
+// crosses about 14 of the 192 rows, and holds ~290 of their ~3000 texels above the horizon).
+ivec2 windowColumns(TableRow row, vec3 N, vec3 T, vec3 B, float h) {
+    float N0 = dot(N, row.d0), Nx = dot(N, row.dx);
+    float T0 = dot(T, row.d0), Tx = dot(T, row.dx);
+    float B0 = dot(B, row.d0), Bx = dot(B, row.dx);
+    // Inside: a + b x <= 0 for all four rows of (a, b).
+    vec4 a = vec4(T0, -T0, B0, -B0) - h * N0;
+    vec4 b = vec4(Tx, -Tx, Bx, -Bx) - h * Nx;
+    float lo = -2.0f, hi = float(uTableSize) + 2.0f;
+    bool empty = false;
+    for (int k = 0; k < 4; ++k) {
+        float bound = clamp(-a[k] / b[k], -2.0f, float(uTableSize) + 2.0f);
+        if (b[k] > 0.0f) hi = min(hi, bound);
+        else if (b[k] < 0.0f) lo = max(lo, bound);
+        else empty = empty || a[k] > 0.0f;
+    }
+    int first = int(ceil(lo)) + 1, end = int(floor(hi));
+    return empty || first >= end ? ivec2(-1) : ivec2(first, end);
+}
+
 void main() {
     AtlasTexel atlas = atlasTexel(ivec2(gl_FragCoord.xy), int(uSize));
     if (atlas.face < 0) discard;
@@ -48,9 +71,10 @@ void main() {
         // The same weights as the sampled estimate: D(h) NoL per solid angle (V = N).
         vec3 total = vec3(0.0f);
         float totalWeight = 0.0f;
-        for (int face = 0; face < 6; ++face)
+        for (int face = 0; face < 6; ++face) {
+          TableFace tf = tableFace(face);
           for (int j = 0; j < uTableSize; ++j) {
-            TableRow row = tableRow(face, j);
+            TableRow row = tableRow(tf, j);
             ivec2 span = aboveHorizon(N, row);
             for (int x = span.x; x < span.y; ++x) {
                 vec3 d = row.d0 + float(x) * row.dx;
@@ -62,6 +86,7 @@ void main() {
                 totalWeight += w;
             }
           }
+        }
         fragColor = vec4(total / max(totalWeight, 1e-30f), 1.0f);
         return;
     }
@@ -104,11 +129,14 @@ void main() {
     // brighter than the surroundings): summed over every texel of the coarse mip, as the exact
     // path does, skipping the window's texels.
     if (uTail != 0) {
-        for (int face = 0; face < 6; ++face)
+        for (int face = 0; face < 6; ++face) {
+          TableFace tf = tableFace(face);
           for (int j = 0; j < uTableSize; ++j) {
-            TableRow row = tableRow(face, j);
+            TableRow row = tableRow(tf, j);
             ivec2 span = aboveHorizon(N, row);
-            for (int x = span.x; x < span.y; ++x) {
+            ivec2 skip = windowColumns(row, N, T, B, halfWidth);
+            int start = span.x >= skip.x && span.x < skip.y ? skip.y : span.x;
+            for (int x = start; x < span.y; x = x + 1 == skip.x ? skip.y : x + 1) {
                 vec3 d = row.d0 + float(x) * row.dx;
                 float NoD = dot(N, d);
                 if (NoD <= 0.0f) continue;
@@ -121,6 +149,7 @@ void main() {
                 weight += w;
             }
           }
+        }
     }
     fragColor = vec4(sum / max(weight, 1e-30f), 1.0f);
 }

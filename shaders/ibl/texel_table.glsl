@@ -13,23 +13,40 @@ layout(std140, binding = 0) uniform TexelTableBlock {
 } uTable[3];
 uniform int uTableSize;            // n; the table holds 6 n^2 entries
 
-// Row j of face `face` of the table: texel i's direction is normalize(d0 + i dx) (cube_face.glsl's
-// points are linear in the face coordinates), so that a sum steps along the row without loading
-// directions, and block `block` holds its entries from `start` on (radiance, solid angle).
+// Face `face` of the table: cube_face.glsl's point through face coordinates (a, b) is
+// centre + a du + b dv (du, dv unit axes, so the sum is exact), found once per face: llvmpipe
+// runs every branch of cubeFacePoint's face selection, which cost as much per row as a texel.
+struct TableFace {
+    int face;
+    vec3 centre;
+    vec3 du;
+    vec3 dv;
+};
+TableFace tableFace(int face) {
+    TableFace f;
+    f.face = face;
+    f.centre = cubeFacePoint(face, vec2(0.0f));
+    f.du = cubeFacePoint(face, vec2(1.0f, 0.0f)) - f.centre;
+    f.dv = cubeFacePoint(face, vec2(0.0f, 1.0f)) - f.centre;
+    return f;
+}
+
+// Row j of a face of the table: texel i's direction is normalize(d0 + i dx), so that a sum steps
+// along the row without loading directions, and block `block` holds its entries from `start` on
+// (radiance, solid angle).
 struct TableRow {
     vec3 d0;
     vec3 dx;
     int block;
     int start;
 };
-TableRow tableRow(int face, int j) {
+TableRow tableRow(TableFace f, int j) {
     float n = float(uTableSize);
-    float b = (2.0f * float(j) + 1.0f) / n - 1.0f;
     TableRow row;
-    row.d0 = cubeFacePoint(face, vec2(1.0f / n - 1.0f, b));
-    row.dx = cubeFacePoint(face, vec2(3.0f / n - 1.0f, b)) - row.d0;
-    row.block = face / 2;
-    row.start = ((face - 2 * row.block) * uTableSize + j) * uTableSize;
+    row.d0 = f.centre + (1.0f / n - 1.0f) * f.du + ((2.0f * float(j) + 1.0f) / n - 1.0f) * f.dv;
+    row.dx = (2.0f / n) * f.du;
+    row.block = f.face / 2;
+    row.start = ((f.face - 2 * row.block) * uTableSize + j) * uTableSize;
     return row;
 }
 
