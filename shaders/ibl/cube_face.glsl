@@ -27,7 +27,9 @@ vec3 cubeFacePoint(int face, vec2 ab) {
     return d;
 }
 
-vec3 cubeFaceDirection(int face, vec2 st) { return normalize(cubeFacePoint(face, 2.0f * st - 1.0f)); }
+vec3 cubeFaceDirection(int face, vec2 st) {
+    return normalize(cubeFacePoint(face, 2.0f * st - 1.0f));
+}
 
 // Solid angle of one texel of a cube face of size n, at the face centre: the pixel footprint
 // Omega_p of filtered importance sampling (Krivanek & Colbert 2008, eq. 13, 4 pi / (6 n^2)).

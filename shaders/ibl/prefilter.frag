@@ -18,7 +18,12 @@ uniform float uSourceMaxLod;    // uEnvCube's last mip
 uniform float uPerceptualRoughness;
 uniform int uGridSize;
 uniform float uGridWarp;  // the grid's spacing at its centre over the uniform one (1: uniform)
-uniform int uTail;  // 1: add the lobe's tail outside the window from the texel table
+// 1: add the lobe's tail outside the window from every texel of the texel table; 2: the same
+// hierarchically (hierarchicalTail).
+uniform int uTail;
+// The tail's coarse texels whose children may lie within this half-width (tangent-plane units,
+// at least the window's) of N are summed child by child (hierarchicalTail).
+uniform float uRefineWidth;
 // 1: integrate exactly over every texel of the texel table's mip (texel_table.glsl) instead of
 // sampling: rough lobes are wide enough for a low mip, and the sum cannot miss or over-blur a
 // small bright light (Monte Carlo with FIS was 40% off on a studio map's dark side).
@@ -34,27 +39,118 @@ float halfVectorNoH(float NoL) { return sqrt(0.5f + 0.5f * NoL); }
 // D(h) NoL, the weight per solid angle of both paths below.
 float lobeWeight(float NoL, float alpha) { return D_GGX(halfVectorNoH(NoL), alpha) * NoL; }
 
-// The columns [x, y) of `row` that lie inside the square window (each of |DoT|, |DoB| <= h NoD
-// is two half-lines in the column, as N.d is linear in it), shrunk by one column at each end
-// against rounding: the tail steps over them instead of visiting and rejecting them (the window
-// crosses about 14 of the 192 rows, and holds ~290 of their ~3000 texels above the horizon).
-ivec2 windowColumns(TableRow row, vec3 N, vec3 T, vec3 B, float h) {
-    float N0 = dot(N, row.d0), Nx = dot(N, row.dx);
-    float T0 = dot(T, row.d0), Tx = dot(T, row.dx);
-    float B0 = dot(B, row.d0), Bx = dot(B, row.dx);
+// The real column range [lo, hi] (empty: lo > hi) of the row d0 + x dx, x in [0, n), where
+// |d.T| <= h N.d + c and |d.B| <= h N.d + c: each of the four is a half-line in x, as the dot
+// products are linear in it.
+vec2 windowRange(vec3 d0, vec3 dx, vec3 N, vec3 T, vec3 B, float h, float c, int n) {
+    float N0 = dot(N, d0), Nx = dot(N, dx);
+    float T0 = dot(T, d0), Tx = dot(T, dx);
+    float B0 = dot(B, d0), Bx = dot(B, dx);
     // Inside: a + b x <= 0 for all four rows of (a, b).
-    vec4 a = vec4(T0, -T0, B0, -B0) - h * N0;
+    vec4 a = vec4(T0, -T0, B0, -B0) - h * N0 - c;
     vec4 b = vec4(Tx, -Tx, Bx, -Bx) - h * Nx;
-    float lo = -2.0f, hi = float(uTableSize) + 2.0f;
+    float lo = -2.0f, hi = float(n) + 2.0f;
     bool empty = false;
     for (int k = 0; k < 4; ++k) {
-        float bound = clamp(-a[k] / b[k], -2.0f, float(uTableSize) + 2.0f);
+        float bound = clamp(-a[k] / b[k], -2.0f, float(n) + 2.0f);
         if (b[k] > 0.0f) hi = min(hi, bound);
         else if (b[k] < 0.0f) lo = max(lo, bound);
         else empty = empty || a[k] > 0.0f;
     }
-    int first = int(ceil(lo)) + 1, end = int(floor(hi));
-    return empty || first >= end ? ivec2(-1) : ivec2(first, end);
+    return empty ? vec2(1.0f, 0.0f) : vec2(lo, hi);
+}
+
+// The columns [x, y) of `row` that lie inside the square window, shrunk by one column at each
+// end against rounding: the tail steps over them instead of visiting and rejecting them (the
+// window crosses about 14 of the 192 rows, and holds ~290 of their ~3000 texels above the
+// horizon).
+ivec2 windowColumns(TableRow row, vec3 N, vec3 T, vec3 B, float h) {
+    vec2 range = windowRange(row.d0, row.dx, N, T, B, h, 0.0f, uTableSize);
+    int first = int(ceil(range.x)) + 1, end = int(floor(range.y));
+    return first >= end ? ivec2(-1) : ivec2(first, end);
+}
+
+// Texel d of table block b, entry k as a tail term (radiance w, w): 0 below the horizon or inside
+// the window (its point on the tangent plane, (DoT, DoB) / NoD, has both coordinates within
+// halfWidth; NoD > 0, so no division is needed).
+vec4 tailTerm(vec3 N, vec3 T, vec3 B, float halfWidth, float alpha, vec3 d, int b, int k) {
+    float NoD = dot(N, d);
+    if (NoD <= 0.0f || max(abs(dot(d, T)), abs(dot(d, B))) <= halfWidth * NoD) return vec4(0.0f);
+    vec4 texel = tableEntry(b, k);
+    float w = lobeWeight(NoD * inversesqrt(dot(d, d)), alpha) * texel.w;
+    return vec4(texel.rgb * w, w);
+}
+
+// The tail over the texel table, hierarchically, row by row of the coarse table (16^2: each
+// texel the sum of its 2x2 children in the texel table, texel_table.frag's uChildSums): the
+// coarse texels that may hold a child within the window widened to uRefineWidth form one run
+// of columns per row (the window is convex; a child lies within the chord rho <= 0.045 of its
+// coarse centre G, so |LoX - GoX| <= rho for every unit X, and |d| <= sqrt(3) on the face
+// plane), and their children are summed as the full sum does; every other coarse texel above
+// the horizon is one term, its radiance weighted at its children's luminance centroid (a light
+// within one child is weighted exactly where the texel table puts it) and its solid angle at G
+// (its children's weights to second order). A coarse texel across the horizon counts whole,
+// weighted by max(NoL, 0) (its children there weigh below D(45 degrees) 2 rho, ~1e-5 of the
+// lobe). Runs, not a test per coarse texel: llvmpipe runs both sides of an if and skips only a
+// loop that no lane enters. Level 2 against the full sum: environment_maps.h.
+#define COARSE_SIZE 16
+layout(std140, binding = 3) uniform CoarseTableBlock {
+    vec4 radiance[6 * COARSE_SIZE * COARSE_SIZE];   // (children's mean radiance, solid angle)
+    vec4 centroids[6 * COARSE_SIZE * COARSE_SIZE];  // (children's luminance centroid, 0)
+} uCoarse;
+const float kCoarseChord = 0.045f;  // 0.0442: half a coarse texel's diagonal at a face's centre
+
+vec4 hierarchicalTail(vec3 N, vec3 T, vec3 B, float halfWidth, float alpha) {
+    vec4 tail = vec4(0.0f);
+    float m = float(COARSE_SIZE);
+    float reach = kCoarseChord * (1.0f + uRefineWidth) * sqrt(3.0f);
+    for (int face = 0; face < 6; ++face) {
+      TableFace tf = tableFace(face);
+      for (int j = 0; j < COARSE_SIZE; ++j) {
+        vec3 d0 = tf.centre + (1.0f / m - 1.0f) * tf.du +
+                  ((2.0f * float(j) + 1.0f) / m - 1.0f) * tf.dv;
+        vec3 dx = (2.0f / m) * tf.du;
+        float N0 = dot(N, d0), Nx = dot(N, dx);
+        // Above the horizon, widened by one column (a coarse texel's children reach a quarter
+        // of a column past its centre).
+        ivec2 span = ivec2(0, COARSE_SIZE);
+        if (Nx != 0.0f) {
+            float crossing = clamp(-N0 / Nx, -1.0f, m + 1.0f);
+            span = Nx > 0.0f ? ivec2(max(int(floor(crossing)), 0), COARSE_SIZE)
+                             : ivec2(0, min(int(floor(crossing)) + 2, COARSE_SIZE));
+        } else if (N0 <= 0.0f) {
+            span = ivec2(0);
+        }
+        vec2 range = windowRange(d0, dx, N, T, B, uRefineWidth, reach, COARSE_SIZE);
+        ivec2 refine = range.x > range.y ? ivec2(-1)
+                                         : ivec2(max(int(ceil(range.x)) - 1, 0),
+                                                 min(int(floor(range.y)) + 2, COARSE_SIZE));
+        if (refine.x >= refine.y) refine = ivec2(-1);
+        int entry = (face * COARSE_SIZE + j) * COARSE_SIZE;
+        int start = span.x >= refine.x && span.x < refine.y ? refine.y : span.x;
+        for (int x = start; x < span.y; x = x + 1 == refine.x ? refine.y : x + 1) {
+            vec3 d = d0 + float(x) * dx;
+            float invLength = inversesqrt(dot(d, d));
+            vec4 coarse = uCoarse.radiance[entry + x];
+            vec3 lumCentroid = uCoarse.centroids[entry + x].xyz;
+            float NoC = max(dot(N, lumCentroid), 0.0f);
+            float NoG = max(dot(N, d) * invLength, 0.0f);
+            tail += vec4(coarse.rgb * (lobeWeight(NoC, alpha) * coarse.w),
+                         lobeWeight(NoG, alpha) * coarse.w);
+        }
+        // The refined coarse texels' children: fine rows 2j and 2j + 1, columns 2 refine.x on.
+        TableRow row0 = tableRow(tf, 2 * j);
+        int children = refine.x < 0 ? 0 : 4 * (refine.y - refine.x);
+        for (int k = 0; k < children; ++k) {
+            int x = 2 * refine.x + (k >> 1);
+            int r = k & 1;
+            vec3 d = row0.d0 + float(r) * (2.0f / float(uTableSize)) * tf.dv + float(x) * row0.dx;
+            tail += tailTerm(N, T, B, halfWidth, alpha, d, row0.block,
+                             row0.start + r * uTableSize + x);
+        }
+      }
+    }
+    return tail;
 }
 
 void main() {
@@ -128,7 +224,7 @@ void main() {
     // The GGX tail outside the window (1.5% of the NDF's mass, but it reaches lights far
     // brighter than the surroundings): summed over every texel of the coarse mip, as the exact
     // path does, skipping the window's texels.
-    if (uTail != 0) {
+    if (uTail == 1) {
         for (int face = 0; face < 6; ++face) {
           TableFace tf = tableFace(face);
           for (int j = 0; j < uTableSize; ++j) {
@@ -137,19 +233,17 @@ void main() {
             ivec2 skip = windowColumns(row, N, T, B, halfWidth);
             int start = span.x >= skip.x && span.x < skip.y ? skip.y : span.x;
             for (int x = start; x < span.y; x = x + 1 == skip.x ? skip.y : x + 1) {
-                vec3 d = row.d0 + float(x) * row.dx;
-                float NoD = dot(N, d);
-                if (NoD <= 0.0f) continue;
-                // Inside the window: its point on the tangent plane, (DoT, DoB) / NoD, has both
-                // coordinates within halfWidth (NoD > 0, so no division is needed).
-                if (max(abs(dot(d, T)), abs(dot(d, B))) <= halfWidth * NoD) continue;
-                vec4 texel = tableEntry(row.block, row.start + x);
-                float w = lobeWeight(NoD * inversesqrt(dot(d, d)), alpha) * texel.w;
-                sum += texel.rgb * w;
-                weight += w;
+                vec4 term = tailTerm(N, T, B, halfWidth, alpha, row.d0 + float(x) * row.dx,
+                                     row.block, row.start + x);
+                sum += term.rgb;
+                weight += term.w;
             }
           }
         }
+    } else if (uTail == 2) {
+        vec4 term = hierarchicalTail(N, T, B, halfWidth, alpha);
+        sum += term.rgb;
+        weight += term.w;
     }
     fragColor = vec4(sum / max(weight, 1e-30f), 1.0f);
 }

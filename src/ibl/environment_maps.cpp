@@ -4,6 +4,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -123,7 +124,7 @@ void drawFaceAtlas(GLuint fbo, GLuint cube, int level, int size, const gl::Progr
 // One cube mip as texel_table.frag's n x 6n table (RGBA32F: the radiance is an exact copy of the
 // half-float texels, and the solid angles need the precision).
 struct TexelTable {
-    gl::Texture radiance;
+    gl::Texture radiance, centroids;
     gl::Buffer blocks;  // texel_table.glsl's three uniform blocks
     int size = 0;
 };
@@ -140,19 +141,30 @@ gl::Texture tableTexture(int width, int height) {
     return texture;
 }
 
-TexelTable makeTexelTable(const gl::Program& program, GLuint cube, int level, int size) {
+// Throws unless a table of face `size` fits its layout (`fits`) and this driver's blocks.
+void checkTableFits(bool fits, GLsizeiptr blockBytes, int size) {
     GLint maxBlockBytes = 0;
     glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &maxBlockBytes);
-    if (2 * size * size > kTableBlockEntries || maxBlockBytes < kTableBlockBytes)
+    if (!fits || maxBlockBytes < blockBytes)
         throw Error("IBL: a " + std::to_string(size) +
                         "^2 texel table does not fit this driver's uniform blocks (" +
                         std::to_string(maxBlockBytes) + " bytes)",
                     1);
+}
+
+// texel_table.frag's tables of cube mip `level` (face `size`); childSums: the coarse table
+// (coarse_table.glsl) of the texel table one mip finer.
+TexelTable drawTexelTable(const gl::Program& program, GLuint cube, int level, int size,
+                          bool childSums) {
     TexelTable table;
     table.size = size;
     table.radiance = tableTexture(size, 6 * size);
+    table.centroids = tableTexture(size, 6 * size);
     gl::Framebuffer fbo = gl::createFramebuffer();
     glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, table.radiance.id(), 0);
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT1, table.centroids.id(), 0);
+    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glNamedFramebufferDrawBuffers(fbo.id(), 2, buffers);
     GLint previous = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
@@ -162,9 +174,16 @@ TexelTable makeTexelTable(const gl::Program& program, GLuint cube, int level, in
     program.set("uEnvCube", 0);
     program.set("uSourceLevel", level);
     program.set("uSourceSize", size);
+    program.set("uChildSums", childSums ? 1 : 0);
     glBindTextureUnit(0, cube);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    return table;
+}
+
+TexelTable makeTexelTable(const gl::Program& program, GLuint cube, int level, int size) {
+    checkTableFits(2 * size * size <= kTableBlockEntries, kTableBlockBytes, size);
+    TexelTable table = drawTexelTable(program, cube, level, size, false);
     // Copied on the GPU side into the uniform blocks, two faces per block.
     table.blocks = gl::createBuffer();
     glNamedBufferStorage(table.blocks.id(), 3 * kTableBlockBytes, nullptr, 0);
@@ -175,6 +194,27 @@ TexelTable makeTexelTable(const gl::Program& program, GLuint cube, int level, in
         glGetTextureSubImage(table.radiance.id(), 0, 0, 2 * b * size, 0, size, 2 * size, 1, GL_RGBA,
                              GL_FLOAT, bytes, reinterpret_cast<void*>(offset));
     }
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    return table;
+}
+
+// coarse_table.glsl's one block: the 16^2 coarse table's radiance, then its centroids.
+constexpr int kCoarseSize = 16;
+constexpr GLsizeiptr kCoarseBlockBytes = 2 * 6 * kCoarseSize * kCoarseSize * 16;
+
+// The coarse table of a 2 kCoarseSize texel table: mip `level` of `cube` (face kCoarseSize)
+// has it as children.
+TexelTable makeCoarseTable(const gl::Program& program, GLuint cube, int level) {
+    checkTableFits(true, kCoarseBlockBytes, kCoarseSize);
+    TexelTable table = drawTexelTable(program, cube, level, kCoarseSize, true);
+    table.blocks = gl::createBuffer();
+    glNamedBufferStorage(table.blocks.id(), kCoarseBlockBytes, nullptr, 0);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, table.blocks.id());
+    const GLsizei bytes = static_cast<GLsizei>(kCoarseBlockBytes / 2);
+    glGetTextureSubImage(table.radiance.id(), 0, 0, 0, 0, kCoarseSize, 6 * kCoarseSize, 1, GL_RGBA,
+                         GL_FLOAT, bytes, nullptr);
+    glGetTextureSubImage(table.centroids.id(), 0, 0, 0, 0, kCoarseSize, 6 * kCoarseSize, 1, GL_RGBA,
+                         GL_FLOAT, bytes, reinterpret_cast<void*>(kCoarseBlockBytes / 2));
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     return table;
 }
@@ -323,6 +363,7 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
             found = tables.emplace(n, makeTexelTable(texelTable_, maps.cube.id(), level, n)).first;
         return found->second;
     };
+    std::optional<TexelTable> coarseTable;  // of the tail's texel table, made on first use
     prefilter_.use();
     prefilter_.set("uEnvCube", 0);
     glBindTextureUnit(0, maps.cube.id());
@@ -341,13 +382,22 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
         bool exact = roughness >= settings.prefilterExactRoughness;
         bool tail = !exact && roughness >= settings.prefilterTailRoughness;
         prefilter_.set("uExact", exact ? 1 : 0);
-        prefilter_.set("uTail", tail ? 1 : 0);
         if (exact || tail) {
             const TexelTable& table =
                 tableOfSize(exact ? settings.exactSourceSize : settings.tailSourceSize);
+            bool hierarchical = tail && settings.hierarchicalTail && table.size == 2 * kCoarseSize;
+            if (hierarchical && !coarseTable)
+                coarseTable = makeCoarseTable(texelTable_, maps.cube.id(),
+                                              mipOfSize(settings.cubeSize, kCoarseSize));
             prefilter_.use();
             useTexelTable(prefilter_, table);
+            if (hierarchical)
+                glBindBufferRange(GL_UNIFORM_BUFFER, 3, coarseTable->blocks.id(), 0,
+                                  kCoarseBlockBytes);
             glBindTextureUnit(0, maps.cube.id());
+            prefilter_.set("uTail", !tail ? 0 : hierarchical ? 2 : 1);
+        } else {
+            prefilter_.set("uTail", 0);
         }
         // prefilter.frag's window and the lod of its grid's widest spacing ((2 - c) halfWidth du
         // at the window's edge, du = 2 / gridSize), to pick the grid and the sampler: when even
@@ -361,6 +411,7 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
         bool warped = widestLod(settings.prefilterGridSize, 1.0f) < 0.0f;
         int gridSize = warped ? kWarpedGridSize : settings.prefilterGridSize;
         float warp = warped ? kGridWarp : 1.0f;
+        prefilter_.set("uRefineWidth", halfWidth + settings.tailRefineMargin);
         prefilter_.set("uGridSize", gridSize);
         prefilter_.set("uGridWarp", warp);
         bool baseLevel = roughness > 0.0f && !exact && widestLod(gridSize, warp) < 0.0f;

@@ -36,6 +36,13 @@ struct IblSettings {
     // over the studio map (level 3: mean 1.1% vs 0.17%), so they stay at 32^2.
     int exactSourceSize = 32;
     int tailSourceSize = 32;
+    // The tail summed hierarchically (prefilter.frag's hierarchicalTail): the tailSourceSize / 2
+    // mip's texels count as one term where they lie wholly outside the window widened by
+    // tailRefineMargin (tangent-plane units), their four children elsewhere. false: every texel.
+    // Against the full sum: mean relative difference per face 3e-5 to 1.9e-3, worst texel 7e-3
+    // (tests/ibl, studio and outdoor), level 2 about half the CPU time.
+    bool hierarchicalTail = true;
+    float tailRefineMargin = 0.0f;
     int irradianceSize = 16;
     // Irradiance sums every texel of the cube mip of this face size (irradiance.frag); a 32^2 mip
     // has 3.6 degree texels, far below the cosine kernel's width. (16^2 was measured at a 35%

@@ -187,12 +187,18 @@ Hash128 iblCacheKey(const Image& equirect, const IblSettings& settings) {
     hasher.add(glString(GL_VERSION));
     for (const fs::path& shader : IblBaker::shaderFiles()) hashFile(hasher, shader);
     // Field by field (no struct padding in the key).
-    const int ints[] = {settings.cubeSize,        settings.prefilterSize,
-                        settings.prefilterLevels, settings.prefilterGridSize,
-                        settings.exactSourceSize, settings.tailSourceSize,
-                        settings.irradianceSize,  settings.irradianceSourceSize};
+    const int ints[] = {settings.cubeSize,
+                        settings.prefilterSize,
+                        settings.prefilterLevels,
+                        settings.prefilterGridSize,
+                        settings.exactSourceSize,
+                        settings.tailSourceSize,
+                        settings.irradianceSize,
+                        settings.irradianceSourceSize,
+                        settings.hierarchicalTail ? 1 : 0};
     hasher.add(ints, sizeof ints);
-    const float floats[] = {settings.prefilterExactRoughness, settings.prefilterTailRoughness};
+    const float floats[] = {settings.prefilterExactRoughness, settings.prefilterTailRoughness,
+                            settings.tailRefineMargin};
     // A field added to IblSettings changes its size: it must be added to the key above too, or
     // two different bakes would share an entry.
     static_assert(sizeof(IblSettings) == sizeof ints + sizeof floats,

@@ -199,6 +199,44 @@ TEST(Prefilter, RoughLevelsMatchBruteForce) {
     EXPECT_LT(worst, 0.08f);
 }
 
+// Level 2's hierarchical tail (prefilter.frag) against the same tail summed over every texel
+// of the 32^2 table, texel by texel over all six faces of both shipped maps.
+TEST(Prefilter, HierarchicalTailMatchesTheFullSum) {
+    auto context = gl::createHeadlessContext(gl::Backend::OSMesa);
+    ibl::IblBaker baker;
+    ibl::IblSettings full;
+    full.hierarchicalTail = false;
+    const int level = 2;
+    for (const char* name : {"studio", "outdoor"}) {
+        Image env = loadEnvironment(name);
+        ibl::EnvironmentMaps a = baker.bake(env);
+        ibl::EnvironmentMaps b = baker.bake(env, full);
+        ASSERT_LT(ibl::IblSettings{}.prefilterTailRoughness,
+                  ibl::prefilterLevelRoughness(level, a.prefilterLevels));
+        for (int face = 0; face < 6; ++face) {
+            Image fast = ibl::readCubeFace(a.prefiltered.id(), face, level);
+            Image exact = ibl::readCubeFace(b.prefiltered.id(), face, level);
+            double diff = 0.0, total = 0.0;
+            float worst = 0.0f;
+            for (int y = 0; y < exact.height; ++y)
+                for (int x = 0; x < exact.width; ++x) {
+                    glm::vec3 f(fast.at(x, y)), e(exact.at(x, y));
+                    diff += double(glm::length(f - e));
+                    total += double(glm::length(e));
+                    worst = std::max(worst, relativeError(f, e));
+                }
+            double mean = diff / total;
+            std::printf("%s face %d: mean relative difference %.2e, worst texel %.2e\n", name, face,
+                        mean, double(worst));
+            // Measured worst: mean 1.9e-3 (studio +Z, the dark side of its lights), texel 7.1e-3
+            // (studio +Z); the other faces' means are 3e-5 to 5e-4 (half-float rounding is
+            // ~5e-4 per texel). Twice the measured worst.
+            EXPECT_LT(mean, 4e-3);
+            EXPECT_LT(worst, 0.015f);
+        }
+    }
+}
+
 TEST(Irradiance, ShOfFurnaceIsOne) {
     Image env = loadEnvironment("furnace");
     ibl::ShCoefficients sh = ibl::computeIrradianceSh(env);
