@@ -178,12 +178,13 @@ FN BsdfVertex makeBsdfVertex(BsdfParams p, vec3 wo) {
     return v;
 }
 
-FN vec3 evalBsdfReflectionVertex(BsdfParams p, BsdfVertex v, vec3 wi) {
+// The reflection part for wo.z, wi.z > BSDF_COS_EPSILON and a Disney (not Lambert) model, with
+// the half vector m = normalize(wo + wi) and the GGX lobe's D(m) already known: the value and the
+// density at one wi share them (evalPdfBsdfVertex).
+FN vec3 evalBsdfReflectionHalfVector(BsdfParams p, BsdfVertex v, vec3 wi, vec3 m, float D) {
     vec3 wo = v.wo;
     float NoV = wo.z;
     float NoL = wi.z;
-    if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * Fd_Lambert();
-    vec3 m = normalize(wo + wi);
     float LoH = halfAngleCosine(wo, wi);
     // Terms whose weight is 0 are skipped: mix(a, b, 0) = a and x + 0 = x exactly for the finite
     // values these lobes return, so the result is the same to the bit.
@@ -193,7 +194,7 @@ FN vec3 evalBsdfReflectionVertex(BsdfParams p, BsdfVertex v, vec3 wi) {
             mix(diffuseShape, Fd_SubsurfaceHK(NoV, NoL, LoH, p.perceptualRoughness), p.subsurface);
     vec3 base = p.diffuseColor * diffuseShape;
     if (maxComponent(p.sheenColor) > 0.0f) base += evalSheen(p.sheenColor, LoH);
-    vec3 specular = evalSpecularGGX(wo, wi, m, p.specularF0, p.alphaX, p.alphaY);
+    vec3 specular = evalSpecularGGXWithD(wo, wi, D, p.specularF0, p.alphaX, p.alphaY);
     if (p.energyCompensation)
         specular +=
             p.msFresnel * evalMultipleScatterWithLoss(v.msLossV, NoL, p.msRoughness, p.msEavgLoss);
@@ -204,6 +205,12 @@ FN vec3 evalBsdfReflectionVertex(BsdfParams p, BsdfVertex v, vec3 wi) {
     float coatFresnel = p.clearcoat * F_Schlick(CLEARCOAT_F0, LoH);
     return vec3(p.clearcoat * evalClearcoat(wo, wi, m, p.clearcoatAlpha)) +
            (1.0f - coatFresnel) * base;
+}
+
+FN vec3 evalBsdfReflectionVertex(BsdfParams p, BsdfVertex v, vec3 wi) {
+    if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * Fd_Lambert();
+    vec3 m = normalize(v.wo + wi);
+    return evalBsdfReflectionHalfVector(p, v, wi, m, D_GGX_Aniso(m, p.alphaX, p.alphaY));
 }
 
 FN vec3 evalBsdfVertex(BsdfParams p, BsdfVertex v, vec3 wi) {
@@ -217,19 +224,54 @@ FN vec3 evalBsdfVertex(BsdfParams p, BsdfVertex v, vec3 wi) {
     return wo.z * wi.z < 0.0f ? p.transmissionColor * dielectric : vec3(dielectric);
 }
 
+// pdfBsdfVertex for wo.z, wi.z > 0 with m = normalize(wo + wi) and the GGX D(m) known.
+FN float pdfBsdfHalfVector(BsdfParams p, BsdfVertex v, vec3 wi, vec3 m, float D) {
+    vec3 wo = v.wo;
+    LobeProbabilities w = v.lobes;
+    float pdf = 0.0f;
+    pdf += w.diffuse * pdfCosineHemisphere(wi);
+    if (w.specular > 0.0f) pdf += w.specular * pdfSpecularVndfWithD(wo, m, D, p.alphaX, p.alphaY);
+    if (w.clearcoat > 0.0f) pdf += w.clearcoat * pdfClearcoat(wo, wi, p.clearcoatAlpha);
+    if (w.transmission > 0.0f)
+        pdf += w.transmission * pdfDielectric(wo, wi, p.eta, p.alphaX, p.alphaY);
+    return pdf;
+}
+
 // The combined density of sampleBsdfVertex, usable as the BSDF-side density of MIS.
 FN float pdfBsdfVertex(BsdfParams p, BsdfVertex v, vec3 wi) {
     vec3 wo = v.wo;
     LobeProbabilities w = v.lobes;
-    float pdf = 0.0f;
     if (wo.z > 0.0f && wi.z > 0.0f) {
-        pdf += w.diffuse * pdfCosineHemisphere(wi);
-        if (w.specular > 0.0f) pdf += w.specular * pdfSpecularVndf(wo, wi, p.alphaX, p.alphaY);
-        if (w.clearcoat > 0.0f) pdf += w.clearcoat * pdfClearcoat(wo, wi, p.clearcoatAlpha);
+        vec3 m = normalize(wo + wi);
+        return pdfBsdfHalfVector(p, v, wi, m, D_GGX_Aniso(m, p.alphaX, p.alphaY));
     }
+    float pdf = 0.0f;
     if (w.transmission > 0.0f)
         pdf += w.transmission * pdfDielectric(wo, wi, p.eta, p.alphaX, p.alphaY);
     return pdf;
+}
+
+// The BSDF's value and sampling density at one wi (evalBsdfVertex and pdfBsdfVertex, the same
+// bits): where both need the half vector and the GGX D (both sides above, the Disney model) they
+// are computed once, which is what a path tracer's light sample and BSDF sample each ask for.
+struct BsdfValue {
+    vec3 f;
+    float pdf;
+};
+
+FN BsdfValue evalPdfBsdfVertex(BsdfParams p, BsdfVertex v, vec3 wi) {
+    BsdfValue r;
+    vec3 wo = v.wo;
+    if (wo.z > BSDF_COS_EPSILON && wi.z > BSDF_COS_EPSILON && p.model != MATERIAL_MODEL_LAMBERT) {
+        vec3 m = normalize(wo + wi);
+        float D = D_GGX_Aniso(m, p.alphaX, p.alphaY);
+        r.f = evalBsdfReflectionHalfVector(p, v, wi, m, D);
+        r.pdf = pdfBsdfHalfVector(p, v, wi, m, D);
+        return r;
+    }
+    r.f = evalBsdfVertex(p, v, wi);
+    r.pdf = pdfBsdfVertex(p, v, wi);
+    return r;
 }
 
 // Draws wi for the vertex's wo: u.x picks the strategy (and is rescaled for the dielectric's own
@@ -260,12 +302,10 @@ FN BsdfSample sampleBsdfVertex(BsdfParams p, BsdfVertex v, vec3 u) {
     // would not follow pdfBsdf (the mixture's density counts each strategy only where it can land).
     if (x < w.diffuse + w.specular + w.clearcoat && wi.z <= 0.0f) return s;
     s.wi = wi;
-    s.pdf = pdfBsdfVertex(p, v, wi);
-    if (!(s.pdf > 0.0f)) {
-        s.pdf = 0.0f;
-        return s;
-    }
-    s.f = evalBsdfVertex(p, v, wi);
+    BsdfValue value = evalPdfBsdfVertex(p, v, wi);
+    if (!(value.pdf > 0.0f)) return s;
+    s.f = value.f;
+    s.pdf = value.pdf;
     return s;
 }
 

@@ -51,8 +51,10 @@ FN vec2 msTableLookup(float mu, float perceptualRoughness) {
     float last = float(MS_TABLE_SIZE - 1);
     float fx = clamp(saturate(mu) * float(MS_TABLE_SIZE) - 0.5f, 0.0f, last);
     float fy = saturate(perceptualRoughness) * last;
-    int x0 = int(floor(fx));
-    int y0 = int(floor(fy));
+    // fx and fy are >= 0 here, where int() (truncation) is floor: libm's floorf is a call
+    // without SSE4.1 (two per lookup on the path tracer's hot path); the same bits.
+    int x0 = int(fx);
+    int y0 = int(fy);
     int x1 = min(x0 + 1, MS_TABLE_SIZE - 1);
     int y1 = min(y0 + 1, MS_TABLE_SIZE - 1);
     float tx = fx - float(x0);

@@ -10,17 +10,27 @@
 // Cook-Torrance single scattering, Walter 2007 eq. (20): f = D F G2 / (4 NoL NoV) = D V F,
 // with D anisotropic GGX and V height-correlated Smith. Callers pass wo.z, wi.z > 0 and the
 // half vector m = normalize(wo + wi).
-FN vec3 evalSpecularGGX(vec3 wo, vec3 wi, vec3 m, vec3 f0, float alphaX, float alphaY) {
-    float D = D_GGX_Aniso(m, alphaX, alphaY);
+// evalSpecularGGX with D = D_GGX_Aniso(m, alphaX, alphaY) already known (the BSDF's value and
+// density at one wi share it: evalPdfBsdfVertex).
+FN vec3 evalSpecularGGXWithD(vec3 wo, vec3 wi, float D, vec3 f0, float alphaX, float alphaY) {
     float V = V_SmithGGXCorrelated(wo, wi, alphaX, alphaY);
     return F_Schlick(f0, halfAngleCosine(wo, wi)) * (D * V);
+}
+
+FN vec3 evalSpecularGGX(vec3 wo, vec3 wi, vec3 m, vec3 f0, float alphaX, float alphaY) {
+    return evalSpecularGGXWithD(wo, wi, D_GGX_Aniso(m, alphaX, alphaY), f0, alphaX, alphaY);
+}
+
+// pdfSpecularVndf for wo.z, wi.z > 0 with m = normalize(wo + wi) and D = D_GGX_Aniso(m) known.
+FN float pdfSpecularVndfWithD(vec3 wo, vec3 m, float D, float alphaX, float alphaY) {
+    return pdfGgxVndfNormalWithD(wo, m, D, alphaX, alphaY) * reflectionJacobian(wo, m);
 }
 
 // Density of wi when m is drawn with sampleGgxVndf and reflected: G1(wo) D(m) / (4 wo.z).
 FN float pdfSpecularVndf(vec3 wo, vec3 wi, float alphaX, float alphaY) {
     if (wo.z <= 0.0f || wi.z <= 0.0f) return 0.0f;
     vec3 m = normalize(wo + wi);
-    return pdfGgxVndfNormal(wo, m, alphaX, alphaY) * reflectionJacobian(wo, m);
+    return pdfSpecularVndfWithD(wo, m, D_GGX_Aniso(m, alphaX, alphaY), alphaX, alphaY);
 }
 
 // Density of wi when m is drawn with sampleGgxNdf and reflected: D(m) NoH / (4 VoH).

@@ -61,11 +61,16 @@ FN vec3 sampleGgxVndf(vec3 wo, vec2 u, float alphaX, float alphaY) {
 // wo below is mirrored up first, as the sampler sees it. Normals facing away from the (mirrored)
 // wo are invisible and have density 0 (pbrt-v4's D(w, wm) takes |w.wm| and relies on its
 // callers to reject those; here the density itself integrates to 1).
-FN float pdfGgxVndfNormal(vec3 wo, vec3 m, float alphaX, float alphaY) {
+// The same with D = D_GGX_Aniso(m, alphaX, alphaY) supplied by a caller that has it.
+FN float pdfGgxVndfNormalWithD(vec3 wo, vec3 m, float D, float alphaX, float alphaY) {
     float cosO = abs(wo.z);
     if (cosO <= 0.0f) return 0.0f;
     float cosOM = max(dot(wo.z < 0.0f ? -wo : wo, m), 0.0f);
-    return G1_SmithGGX(wo, alphaX, alphaY) * cosOM * D_GGX_Aniso(m, alphaX, alphaY) / cosO;
+    return G1_SmithGGX(wo, alphaX, alphaY) * cosOM * D / cosO;
+}
+
+FN float pdfGgxVndfNormal(vec3 wo, vec3 m, float alphaX, float alphaY) {
+    return pdfGgxVndfNormalWithD(wo, m, D_GGX_Aniso(m, alphaX, alphaY), alphaX, alphaY);
 }
 
 // GTR1 (clearcoat) half-vector sampling, Burley 2012 appendix B.2 eq. (2):

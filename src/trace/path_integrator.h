@@ -132,13 +132,15 @@ struct PathIntegrator {
                 if (ls.pdf > 0.0f) {
                     glm::vec3 wiWorld = environment.mapToWorld * ls.direction;
                     glm::vec3 wi = frame.toLocal(wiWorld);
-                    glm::vec3 f = shading::evalBsdfVertex(bsdf, vertex, wi);
+                    // The value and the MIS density together: they share the half vector and
+                    // GGX's D (the density is wasted only on shadowed samples, where the
+                    // occlusion ray costs far more).
+                    const shading::BsdfValue value = shading::evalPdfBsdfVertex(bsdf, vertex, wi);
+                    const glm::vec3 f = value.f;
                     if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) {
                         if (!geometry->occluded(spawn(surface, wiWorld), kInfinity)) {
                             float weight = 1.0f;
-                            if (strategy == Strategy::Mis)
-                                weight = powerHeuristic(ls.pdf,
-                                                        shading::pdfBsdfVertex(bsdf, vertex, wi));
+                            if (strategy == Strategy::Mis) weight = powerHeuristic(ls.pdf, value.pdf);
                             // The radiance only now: most samples ended above (below the
                             // horizon or shadowed), and lookupUv is the same either way.
                             L += beta * f * (std::abs(wi.z) * weight / ls.pdf) *
