@@ -26,14 +26,6 @@ CameraFrame cameraFrame(const OrbitCamera& camera, int width, int height) {
     return frame;
 }
 
-glm::vec3 primaryRayDirection(const CameraFrame& frame, float px, float py, int width, int height) {
-    float ndcX = 2.0f * px / static_cast<float>(width) - 1.0f;
-    float ndcY = 1.0f - 2.0f * py / static_cast<float>(height);
-    glm::vec3 d = frame.forward + (ndcX * frame.tanHalfFovY * frame.aspect) * frame.right +
-                  (ndcY * frame.tanHalfFovY) * frame.up;
-    return glm::normalize(d);
-}
-
 glm::mat4 viewMatrix(const CameraFrame& frame) {
     return glm::lookAt(frame.eye, frame.eye + frame.forward, frame.up);
 }

@@ -31,8 +31,16 @@ struct CameraFrame {
 CameraFrame cameraFrame(const OrbitCamera& camera, int width, int height);
 
 // World-space unit direction of the primary ray through film position (px, py) in pixels, where
-// (x + 0.5, y + 0.5) is the centre of pixel (x, y).
-glm::vec3 primaryRayDirection(const CameraFrame& frame, float px, float py, int width, int height);
+// (x + 0.5, y + 0.5) is the centre of pixel (x, y). Inline: the path tracer calls it once per
+// camera path.
+inline glm::vec3 primaryRayDirection(const CameraFrame& frame, float px, float py, int width,
+                                     int height) {
+    float ndcX = 2.0f * px / static_cast<float>(width) - 1.0f;
+    float ndcY = 1.0f - 2.0f * py / static_cast<float>(height);
+    glm::vec3 d = frame.forward + (ndcX * frame.tanHalfFovY * frame.aspect) * frame.right +
+                  (ndcY * frame.tanHalfFovY) * frame.up;
+    return glm::normalize(d);
+}
 
 // OpenGL matrices for the same camera (right-handed view, clip depth [-1, 1]).
 glm::mat4 viewMatrix(const CameraFrame& frame);
