@@ -51,11 +51,16 @@ FN vec2 equirectUvFromDirection(vec3 d) {
     return vec2(u, v);
 }
 
+// The direction at polar angle theta (from +Y) and azimuth phi, from their sines and cosines
+// (a caller that has them without sin/cos: the tracer's environment sampler).
+FN vec3 equirectDirectionFromAngles(float sinTheta, float cosTheta, float sinPhi, float cosPhi) {
+    return vec3(sinTheta * sinPhi, cosTheta, -sinTheta * cosPhi);
+}
+
 FN vec3 equirectDirectionFromUv(vec2 uv) {
     float phi = (uv.x - 0.5f) * TWO_PI;
     float theta = uv.y * PI;
-    float sinTheta = sin(theta);
-    return vec3(sinTheta * sin(phi), cos(theta), -sinTheta * cos(phi));
+    return equirectDirectionFromAngles(sin(theta), cos(theta), sin(phi), cos(phi));
 }
 
 // Solid angle per unit uv area at row v: dOmega = 2 pi^2 sin(theta) du dv.

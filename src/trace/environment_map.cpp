@@ -13,6 +13,7 @@ namespace {
 // the integral of the hat functions over the texel, 1/8, 3/4, 1/8.
 constexpr float kSideWeight = 0.125f;
 constexpr float kCentreWeight = 0.75f;
+constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 
@@ -38,6 +39,20 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
         glm::vec3* padded = &texels_[size_t(y) * stride];
         for (int x = 0; x < width_; ++x) padded[x] = row[x];
         padded[width_] = row[0];
+    }
+    // The tables of sampleDirection's angles (environment_map.h); in double, rounded once.
+    angleTables_ = width_ >= 16 && height_ >= 8;
+    if (angleTables_) {
+        rowAngles_.resize(size_t(height_));
+        for (int y = 0; y < height_; ++y) {
+            double theta = (double(y) + 0.5) / double(height_) * kPi;
+            rowAngles_[size_t(y)] = glm::vec2(float(std::sin(theta)), float(std::cos(theta)));
+        }
+        columnAngles_.resize(size_t(width_));
+        for (int x = 0; x < width_; ++x) {
+            double phi = ((double(x) + 0.5) / double(width_) - 0.5) * 2.0 * kPi;
+            columnAngles_[size_t(x)] = glm::vec2(float(std::sin(phi)), float(std::cos(phi)));
+        }
     }
     std::vector<float> lum(n);
     for (size_t i = 0; i < n; ++i) lum[i] = shading::luminance(clean[i]);

@@ -85,7 +85,25 @@ class EnvironmentMap {
     };
     std::vector<AliasEntry> aliasTable_;
     void packAliasTable(const std::vector<float>& probability, const std::vector<uint32_t>& alias);
+
+    // sampleDirection's angles without sin/cos calls: a texel's centre angles from these tables,
+    // turned by the small offset inside the texel (smallAngleSinCos). Only where the offsets stay
+    // within the polynomial's range (W >= 16, H >= 8); other maps take sin and cos.
+    bool angleTables_ = false;
+    std::vector<glm::vec2> rowAngles_;     // per row: sin, cos of theta at the texel centre
+    std::vector<glm::vec2> columnAngles_;  // per column: sin, cos of phi at the texel centre
 };
+
+// sin and cos of |a| <= pi / 16 by their Taylor series (to a^7 and a^8: the remainders are below
+// 1e-11 relative, far under float rounding), where libm's sincosf is a call of ~45 instructions
+// plus its range reduction.
+inline glm::vec2 smallAngleSinCos(float a) {
+    float a2 = a * a;
+    float s = a * (1.0f + a2 * (-1.0f / 6.0f + a2 * (1.0f / 120.0f + a2 * (-1.0f / 5040.0f))));
+    float c =
+        1.0f + a2 * (-0.5f + a2 * (1.0f / 24.0f + a2 * (-1.0f / 720.0f + a2 * (1.0f / 40320.0f))));
+    return glm::vec2(s, c);
+}
 
 // The per-ray functions are inline: the path integrator's flattened loop takes them in, with
 // no call or EnvironmentSample copy per use.
@@ -151,8 +169,25 @@ inline EnvironmentSample EnvironmentMap::sampleDirection(uint32_t bits, float uA
     int x = int(entry.texel[pick] & 0xFFFFu);
     int y = int(entry.texel[pick] >> 16);
     glm::vec2 uv((float(x) + uX) / float(width_), (float(y) + uY) / float(height_));
-    float jacobian = shading::equirectSolidAngleDensity(uv.y);
-    s.direction = shading::equirectDirectionFromUv(uv);
+    float jacobian;
+    if (angleTables_) {
+        // theta = theta_centre + e and phi = phi_centre + d with |e| <= pi / (2 H) and
+        // |d| <= pi / W: the angle-sum identities on the centre's tabled sin and cos. The same
+        // direction as equirectDirectionFromUv(uv) to a few ulps (EnvironmentMap test).
+        const glm::vec2 row = rowAngles_[size_t(y)];
+        const glm::vec2 column = columnAngles_[size_t(x)];
+        const glm::vec2 e = smallAngleSinCos((uY - 0.5f) * (shading::PI / float(height_)));
+        const glm::vec2 d = smallAngleSinCos((uX - 0.5f) * (shading::TWO_PI / float(width_)));
+        float sinTheta = row.x * e.y + row.y * e.x;
+        float cosTheta = row.y * e.y - row.x * e.x;
+        float sinPhi = column.x * d.y + column.y * d.x;
+        float cosPhi = column.y * d.y - column.x * d.x;
+        s.direction = shading::equirectDirectionFromAngles(sinTheta, cosTheta, sinPhi, cosPhi);
+        jacobian = shading::equirectSolidAngleDensityFromSin(sinTheta);
+    } else {
+        s.direction = shading::equirectDirectionFromUv(uv);
+        jacobian = shading::equirectSolidAngleDensity(uv.y);
+    }
     s.uv = uv;
     s.radiance = glm::vec3(0.0f);
     s.pdf = 0.0f;

@@ -1,5 +1,6 @@
 // The environment sampler: its density integrates to 1, matches what sample() reports, and
 // light-sampled estimates of the map's integral agree with uniform sphere sampling.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -51,6 +52,43 @@ TEST(EnvironmentMap, DensityIsNormalisedAndConsistent) {
     EXPECT_LT(mismatches, n / 1000) << "pdf(sample.direction) differs from sample.pdf";
     std::printf("pdf integral %.5f, mismatches %d, se sampled/uniform %.4g\n", pdfIntegral,
                 mismatches, seSampled / seUniform);
+}
+
+// sampleDirection turns the texel centre's tabled angles by the offset inside the texel
+// (angle-sum identities, no sin/cos call) on maps of at least 16 x 8 texels, and takes
+// equirectDirectionFromUv on smaller ones: either way the direction is that of the uv it reports,
+// a unit vector, with the density pdf() gives it.
+TEST(EnvironmentMap, SampledDirectionIsTheDirectionOfItsUv) {
+    const int sizes[][2] = {{512, 256}, {16, 8}, {8, 4}, {1024, 9}};
+    for (const auto& size : sizes) {
+        Image img(size[0], size[1]);
+        for (int y = 0; y < size[1]; ++y)
+            for (int x = 0; x < size[0]; ++x)
+                img.at(x, y) = glm::vec4(1.0f + float((x * 7 + y * 3) % 5), 1.0f, 1.0f, 1.0f);
+        trace::EnvironmentMap map(img);
+        Pcg32 rng(7);
+        double maxError = 0.0, maxLength = 0.0;
+        int mismatches = 0, count = 0;
+        for (int i = 0; i < 100000; ++i) {
+            trace::EnvironmentSample s =
+                map.sample(rng.nextUint(), rng.nextFloat(), rng.nextFloat(), rng.nextFloat());
+            if (!(s.pdf > 0.0f)) continue;
+            ++count;
+            glm::vec3 expected = shading::equirectDirectionFromUv(s.uv);
+            maxError = std::max(maxError, double(glm::length(s.direction - expected)));
+            maxLength = std::max(maxLength, std::abs(double(glm::length(s.direction)) - 1.0));
+            if (std::abs(map.pdf(s.direction) - s.pdf) > 1e-4f * s.pdf) ++mismatches;
+        }
+        // Measured: direction within 4.7e-7 of equirectDirectionFromUv (a few float ulps; libm's
+        // sin and cos are ~1 ulp off themselves), unit length within 2.4e-7; pdf(direction)
+        // differs from the reported density on 0-3 of the 1e5 samples, those whose direction
+        // rounds across a texel edge into a neighbour of another density (as in the test above).
+        EXPECT_LT(maxError, 1e-6) << size[0] << "x" << size[1];
+        EXPECT_LT(maxLength, 1e-6) << size[0] << "x" << size[1];
+        EXPECT_LT(mismatches, count / 1000) << size[0] << "x" << size[1];
+        std::printf("%dx%d: direction %.3g, length %.3g, density mismatches %d of %d\n", size[0],
+                    size[1], maxError, maxLength, mismatches, count);
+    }
 }
 
 TEST(EnvironmentMap, BlackMapHasNoSamples) {
