@@ -274,6 +274,29 @@ FN BsdfValue evalPdfBsdfVertex(BsdfParams p, BsdfVertex v, vec3 wi) {
     return r;
 }
 
+// The largest float below 1: a rescaled uniform that rounds up to 1 is clamped to it.
+const float BSDF_ONE_MINUS_EPSILON = 0.99999994f;
+
+// sampleBsdfVertex's three uniforms from two, for vertices with no transmission strategy (the
+// dielectric's reflect/refract choice needs a number of its own): u.x picks the strategy exactly
+// as sampleBsdfVertex compares it, and rescaled within the chosen strategy's interval it is again
+// uniform on [0, 1) and independent of the choice, so it is the direction's first coordinate
+// (pbrt-v4's SampleDiscrete remapping; Pharr, Jakob and Humphreys 2023, sec. A.1).
+FN vec3 bsdfSampleUniformsFrom2D(LobeProbabilities w, vec2 u) {
+    float start = 0.0f;
+    float width = w.diffuse;
+    if (u.x >= w.diffuse) {
+        start = w.diffuse;
+        width = w.specular;
+        if (u.x >= w.diffuse + w.specular) {
+            start = w.diffuse + w.specular;
+            width = w.clearcoat;
+        }
+    }
+    float rescaled = width > 0.0f ? min((u.x - start) / width, BSDF_ONE_MINUS_EPSILON) : 0.0f;
+    return vec3(u.x, rescaled, u.y);
+}
+
 // Draws wi for the vertex's wo: u.x picks the strategy (and is rescaled for the dielectric's own
 // choice), (u.y, u.z) the direction. Returns the whole BSDF value and the combined density.
 FN BsdfSample sampleBsdfVertex(BsdfParams p, BsdfVertex v, vec3 u) {

@@ -140,7 +140,8 @@ struct PathIntegrator {
                     if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) {
                         if (!geometry->occluded(spawn(surface, wiWorld), kInfinity)) {
                             float weight = 1.0f;
-                            if (strategy == Strategy::Mis) weight = powerHeuristic(ls.pdf, value.pdf);
+                            if (strategy == Strategy::Mis)
+                                weight = powerHeuristic(ls.pdf, value.pdf);
                             // The radiance only now: most samples ended above (below the
                             // horizon or shadowed), and lookupUv is the same either way.
                             L += beta * f * (std::abs(wi.z) * weight / ls.pdf) *
@@ -150,10 +151,17 @@ struct PathIntegrator {
                 }
             }
 
-            // Continue the path by BSDF sampling.
-            float uLobe = sampler.next1D();
-            glm::vec2 uDirection = sampler.next2D();
-            glm::vec3 u(uLobe, uDirection.x, uDirection.y);
+            // Continue the path by BSDF sampling. Opaque materials draw the strategy and the
+            // direction from one 2D point (the choice's number rescaled, bsdf.glsl): one sampler
+            // request less per bounce; a dielectric's own choice needs a third number.
+            glm::vec3 u;
+            if (opaque()) {
+                u = shading::bsdfSampleUniformsFrom2D(vertex.lobes, sampler.next2D());
+            } else {
+                float uLobe = sampler.next1D();
+                glm::vec2 uDirection = sampler.next2D();
+                u = glm::vec3(uLobe, uDirection.x, uDirection.y);
+            }
             shading::BsdfSample bs = shading::sampleBsdfVertex(bsdf, vertex, u);
             if (!(bs.pdf > 0.0f)) break;
             glm::vec3 throughput = bs.f * (std::abs(bs.wi.z) / bs.pdf);

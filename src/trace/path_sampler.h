@@ -114,8 +114,9 @@ inline float reversedToFloat(uint32_t x) {
 // sample; a pass of one sample per pixel costs what it did without the table).
 class PixelSeeds {
   public:
-    // QMC for the first kQmcRequests requests (camera position, then four per bounce: two 2D
-    // for the environment sample, one 1D for the lobe, one 2D for the direction, ...).
+    // QMC for the first kQmcRequests requests (camera position, then per bounce two 2D for the
+    // environment sample and one 2D for the lobe and direction, with one 1D more for the lobe on
+    // transmissive materials, ...).
     static constexpr uint32_t kQmcRequests = 12;
 
     explicit PixelSeeds(uint64_t pixelSeed)
