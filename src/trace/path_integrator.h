@@ -31,21 +31,27 @@ struct EnvironmentLight {
     const EnvironmentMap* map;
     glm::mat3 worldToMap;
     glm::mat3 mapToWorld;
+    // An unrotated map (every scene's default) skips the matrices: a third of a background
+    // pixel's lookup is otherwise the product with the identity.
+    bool rotated;
 
     EnvironmentLight(const EnvironmentMap* environmentMap, float rotationRadians)
         : map(environmentMap),
           worldToMap(rotation(-rotationRadians)),
-          mapToWorld(rotation(rotationRadians)) {}
+          mapToWorld(rotation(rotationRadians)),
+          rotated(rotationRadians != 0.0f) {}
     static glm::mat3 rotation(float angle) {
         return glm::mat3(shading::rotateY(glm::vec3(1.0f, 0.0f, 0.0f), angle),
                          shading::rotateY(glm::vec3(0.0f, 1.0f, 0.0f), angle),
                          shading::rotateY(glm::vec3(0.0f, 0.0f, 1.0f), angle));
     }
 
-    glm::vec3 radiance(glm::vec3 world) const { return map->lookup(worldToMap * world); }
+    glm::vec3 toMap(glm::vec3 world) const { return rotated ? worldToMap * world : world; }
+    glm::vec3 toWorld(glm::vec3 local) const { return rotated ? mapToWorld * local : local; }
+    glm::vec3 radiance(glm::vec3 world) const { return map->lookup(toMap(world)); }
     // Radiance and density of one direction, sharing its equirect coordinates.
     EnvironmentLookup radianceAndPdf(glm::vec3 world) const {
-        return map->lookupWithPdf(worldToMap * world);
+        return map->lookupWithPdf(toMap(world));
     }
 };
 
@@ -130,7 +136,7 @@ struct PathIntegrator {
                 EnvironmentSample ls =
                     environment.map->sampleDirection(choice.bits, choice.u, position.x, position.y);
                 if (ls.pdf > 0.0f) {
-                    glm::vec3 wiWorld = environment.mapToWorld * ls.direction;
+                    glm::vec3 wiWorld = environment.toWorld(ls.direction);
                     glm::vec3 wi = frame.toLocal(wiWorld);
                     // The value and the MIS density together: they share the half vector and
                     // GGX's D (the density is wasted only on shadowed samples, where the
