@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -72,6 +73,9 @@ class MeshGeometry {
     struct Impl;
     std::unique_ptr<Impl> impl_;
     Mesh mesh_;
+    // Per triangle: the unit normal of its plane, normalize(cross(p1 - p0, p2 - p0)), or 0 for a
+    // degenerate one (frame() then takes -ray.direction): computed once here instead of per hit.
+    std::vector<glm::vec3> faceNormals_;
     float epsilon_;
 };
 
@@ -116,9 +120,8 @@ inline SurfaceFrame MeshGeometry::frame(const Ray& ray, const RayHit& hit) const
     f.position = w0 * p0 + hit.u * p1 + hit.v * p2;
     glm::vec3 n =
         w0 * mesh_.normals[tri[0]] + hit.u * mesh_.normals[tri[1]] + hit.v * mesh_.normals[tri[2]];
-    glm::vec3 ng = glm::cross(p1 - p0, p2 - p0);
-    float ngLen = glm::length(ng);
-    ng = ngLen > 0.0f ? ng / ngLen : -ray.direction;
+    glm::vec3 ng = faceNormals_[hit.primitive];
+    if (!(ng.x != 0.0f || ng.y != 0.0f || ng.z != 0.0f)) ng = -ray.direction;
     float nLen = glm::length(n);
     n = nLen > 0.0f ? n / nLen : ng;
     // The geometric normal points to the side the vertex normals do (winding is not trusted).

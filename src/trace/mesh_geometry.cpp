@@ -24,6 +24,15 @@ MeshGeometry::MeshGeometry(const Mesh& mesh) : impl_(std::make_unique<Impl>()), 
     for (uint32_t index : mesh_.indices)
         if (index >= vertexCount) throw Error("mesh: vertex index out of range");
     if (mesh_.tangents.size() != vertexCount) mesh_.tangents.assign(vertexCount, glm::vec4(0.0f));
+    faceNormals_.resize(triangleCount);
+    for (size_t i = 0; i < triangleCount; ++i) {
+        const glm::vec3& p0 = mesh_.positions[mesh_.indices[3 * i]];
+        const glm::vec3& p1 = mesh_.positions[mesh_.indices[3 * i + 1]];
+        const glm::vec3& p2 = mesh_.positions[mesh_.indices[3 * i + 2]];
+        glm::vec3 ng = glm::cross(p1 - p0, p2 - p0);
+        float ngLen = glm::length(ng);
+        faceNormals_[i] = ngLen > 0.0f ? ng / ngLen : glm::vec3(0.0f);
+    }
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     for (const glm::vec3& p : mesh_.positions) {
         lo = glm::min(lo, p);
