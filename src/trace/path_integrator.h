@@ -31,21 +31,27 @@ struct EnvironmentLight {
     const EnvironmentMap* map;
     glm::mat3 worldToMap;
     glm::mat3 mapToWorld;
+    // An unrotated map (every scene's default) skips the matrices: a third of a background
+    // pixel's lookup is otherwise the product with the identity.
+    bool rotated;
 
     EnvironmentLight(const EnvironmentMap* environmentMap, float rotationRadians)
         : map(environmentMap),
           worldToMap(rotation(-rotationRadians)),
-          mapToWorld(rotation(rotationRadians)) {}
+          mapToWorld(rotation(rotationRadians)),
+          rotated(rotationRadians != 0.0f) {}
     static glm::mat3 rotation(float angle) {
         return glm::mat3(shading::rotateY(glm::vec3(1.0f, 0.0f, 0.0f), angle),
                          shading::rotateY(glm::vec3(0.0f, 1.0f, 0.0f), angle),
                          shading::rotateY(glm::vec3(0.0f, 0.0f, 1.0f), angle));
     }
 
-    glm::vec3 radiance(glm::vec3 world) const { return map->lookup(worldToMap * world); }
+    glm::vec3 toMap(glm::vec3 world) const { return rotated ? worldToMap * world : world; }
+    glm::vec3 toWorld(glm::vec3 local) const { return rotated ? mapToWorld * local : local; }
+    glm::vec3 radiance(glm::vec3 world) const { return map->lookup(toMap(world)); }
     // Radiance and density of one direction, sharing its equirect coordinates.
     EnvironmentLookup radianceAndPdf(glm::vec3 world) const {
-        return map->lookupWithPdf(worldToMap * world);
+        return map->lookupWithPdf(toMap(world));
     }
 };
 
@@ -130,15 +136,18 @@ struct PathIntegrator {
                 EnvironmentSample ls =
                     environment.map->sampleDirection(choice.bits, choice.u, position.x, position.y);
                 if (ls.pdf > 0.0f) {
-                    glm::vec3 wiWorld = environment.mapToWorld * ls.direction;
+                    glm::vec3 wiWorld = environment.toWorld(ls.direction);
                     glm::vec3 wi = frame.toLocal(wiWorld);
-                    glm::vec3 f = shading::evalBsdfVertex(bsdf, vertex, wi);
+                    // The value and the MIS density together: they share the half vector and
+                    // GGX's D (the density is wasted only on shadowed samples, where the
+                    // occlusion ray costs far more).
+                    const shading::BsdfValue value = shading::evalPdfBsdfVertex(bsdf, vertex, wi);
+                    const glm::vec3 f = value.f;
                     if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) {
                         if (!geometry->occluded(spawn(surface, wiWorld), kInfinity)) {
                             float weight = 1.0f;
                             if (strategy == Strategy::Mis)
-                                weight = powerHeuristic(ls.pdf,
-                                                        shading::pdfBsdfVertex(bsdf, vertex, wi));
+                                weight = powerHeuristic(ls.pdf, value.pdf);
                             // The radiance only now: most samples ended above (below the
                             // horizon or shadowed), and lookupUv is the same either way.
                             L += beta * f * (std::abs(wi.z) * weight / ls.pdf) *
@@ -148,10 +157,17 @@ struct PathIntegrator {
                 }
             }
 
-            // Continue the path by BSDF sampling.
-            float uLobe = sampler.next1D();
-            glm::vec2 uDirection = sampler.next2D();
-            glm::vec3 u(uLobe, uDirection.x, uDirection.y);
+            // Continue the path by BSDF sampling. Opaque materials draw the strategy and the
+            // direction from one 2D point (the choice's number rescaled, bsdf.glsl): one sampler
+            // request less per bounce; a dielectric's own choice needs a third number.
+            glm::vec3 u;
+            if (opaque()) {
+                u = shading::bsdfSampleUniformsFrom2D(vertex.lobes, sampler.next2D());
+            } else {
+                float uLobe = sampler.next1D();
+                glm::vec2 uDirection = sampler.next2D();
+                u = glm::vec3(uLobe, uDirection.x, uDirection.y);
+            }
             shading::BsdfSample bs = shading::sampleBsdfVertex(bsdf, vertex, u);
             if (!(bs.pdf > 0.0f)) break;
             glm::vec3 throughput = bs.f * (std::abs(bs.wi.z) / bs.pdf);
