@@ -47,6 +47,8 @@ struct BenchOptions {
     int frames = 20;
     bool stagesOnly = false;  // --stages: only the IBL stage table (no cold start, no frames)
     bool framesOnly = false;  // --frames-only: only the frame rows (one bake, no cold start)
+    // --baseline-shaders DIR: a fourth frame row, the default sphere shaded by DIR/shaders.
+    std::string baselineShaders;
 };
 
 // The 1-minute load average: the figures below are wall times on a shared machine.
@@ -260,12 +262,15 @@ void run(const BenchOptions& o) {
     // UV sphere loaded by path (the mesh path, as the sphere was drawn before the impostor) and
     // the shader ball (the mesh path), at the same camera. Wall and process CPU (all threads:
     // llvmpipe's) milliseconds of each frame.
+    // With --baseline-shaders, a fourth: the default sphere again, its programs compiled from
+    // another checkout's shaders (a shader change timed against its parent in one process,
+    // frames interleaved, which the machine's load cannot skew).
     const std::string models[] = {scene.model, (assetsDir() / "models" / "sphere.gltf").string(),
-                                  "shaderball"};
-    constexpr int kModels = 3;
-    std::unique_ptr<raster::Renderer> more[kModels - 1];
-    raster::Renderer* renderers[kModels] = {&renderer};
-    std::vector<double> frames[kModels], framesCpu[kModels];
+                                  "shaderball", scene.model};
+    const int kModels = o.baselineShaders.empty() ? 3 : 4;
+    std::unique_ptr<raster::Renderer> more[3];
+    raster::Renderer* renderers[4] = {&renderer};
+    std::vector<double> frames[4], framesCpu[4];
     for (int m = 0; m < kModels; ++m) {
         if (m > 0) {
             more[m - 1] = std::make_unique<raster::Renderer>();
@@ -274,7 +279,18 @@ void run(const BenchOptions& o) {
             renderers[m]->setEnvironment(env);
         }
         renderers[m]->loadModel(models[m]);
+        // shadersDir() follows $PBRVIEW_DATA_DIR (core/paths.h) on every program it builds:
+        // the baseline's programs, built at its first draw, come from the other checkout.
+        const char* dataDir = std::getenv("PBRVIEW_DATA_DIR");
+        const std::string previous = dataDir ? dataDir : "";
+        if (m == 3) setenv("PBRVIEW_DATA_DIR", o.baselineShaders.c_str(), 1);
         renderers[m]->draw(scene, targets, width, height);  // warm-up: programs, residency
+        if (m == 3) {
+            if (dataDir)
+                setenv("PBRVIEW_DATA_DIR", previous.c_str(), 1);
+            else
+                unsetenv("PBRVIEW_DATA_DIR");
+        }
     }
     glFinish();
     for (int i = 0; i < o.frames; ++i) {
@@ -312,16 +328,17 @@ void run(const BenchOptions& o) {
             "| - | 1 |\n",
             constructMs);
     }
-    const char* const rowNames[kModels] = {
+    const std::string rowNames[4] = {
         "sphere (ray-cast, its 4 samples' coverage written at 1 sample per pixel)",
         "the sphere's UV mesh (sphere.gltf by path; 4x MSAA + resolve)",
-        "shaderball (mesh; 4x MSAA + resolve)"};
+        "shaderball (mesh; 4x MSAA + resolve)",
+        "sphere shaded by the baseline shaders in " + o.baselineShaders + "/shaders"};
     for (int m = 0; m < kModels; ++m)
         std::printf(
             "| frame: draw() at %dx%d, 4 samples per pixel, background included, %s | %.1f ms (CPU "
             "%.1f ms) | %s "
             "| %d |\n",
-            width, height, rowNames[m], median(frames[m]), median(framesCpu[m]),
+            width, height, rowNames[m].c_str(), median(frames[m]), median(framesCpu[m]),
             m == 0 ? "<= 33 ms" : "-", o.frames);
 
     if (coldStarts) {
@@ -348,6 +365,11 @@ void setup(CLI::App& bench) {
                   "only the IBL precompute's per-stage table (no cold start, no frames)");
     cmd->add_flag("--frames-only", options->framesOnly,
                   "only the 1280x720 frame rows (one untimed bake, no cold start)");
+    cmd->add_option("--baseline-shaders", options->baselineShaders,
+                    "a data folder (a checkout: DIR/shaders) whose shaders draw the default sphere "
+                    "in a fourth frame row, interleaved with the others: a shader change against "
+                    "its parent in one process")
+        ->check(CLI::ExistingDirectory);
     cmd->callback([options] { run(*options); });
 }
 
