@@ -260,15 +260,30 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     float minorAlpha = sqrt(minor);
     float spread = kLobeTapSpread * 2.0f * sqrt(max(major - minor, 0.0f));  // L angle, radians
     // Taps evenly over [-w, w] with the variance of two taps at +-spread (w^2 (n + 1) / (3 (n -
-    // 1)) = spread^2), n enough that neighbours lie within one minor-lobe width (2 minorAlpha),
-    // so an elongated lobe over a small light is a streak, not a row of dots.
-    int n = int(clamp(ceil(1.5f * spread / max(minorAlpha, 1e-4f)), 2.0f, float(kMaxLobeTaps)));
+    // 1)) = spread^2), n enough that neighbours lie within one width (2 alpha) of the sharpest
+    // lobe a tap reads, so an elongated lobe over a small light is a streak, not a row of dots.
+    // A prefiltered tap at minorAlpha blends the two levels about it, and the lower one (alpha_k
+    // = (k / maxLod)^4) is the sharper: red_plastic's minorAlpha 0.08 at NoV 0.65 reads 35% of
+    // level 2 (alpha 0.026, width 0.05 rad), which 3 taps 0.136 rad apart showed as dots on the
+    // lights (n 3 from minorAlpha, 7 from level 2's alpha). Table relMAE studio/outdoor, n from
+    // minorAlpha -> from the
+    // lower level's alpha: red_plastic 0.0469/0.0250 -> 0.0432/0.0246, skin 0.0342/0.0215 ->
+    // 0.0335/0.0214, copper 0.2126/0.0492 -> 0.1975/0.0474, rough_aluminium 0.1414/0.0677 ->
+    // 0.1229/0.0683, table total 1.7933 -> 1.7498, no cell up by more than 0.0006. Against that
+    // (with kGrazingFade 0.4-0.5, total 1.7486): the alpha floored at 0.5 minorAlpha 1.7496;
+    // 2 taps per width instead of 1.5 1.7464 (rough_aluminium studio -0.0009, the rest <=
+    // 0.0004); kMaxLobeTaps 12 1.7447 (brushed_steel studio -0.0032 only); kLobeTapSpread 0.5 /
+    // 0.7 1.8181 / 1.8003; the narrowing's fade 0.2-0.9 / 0.3-0.7 1.7462 (red_plastic outdoor
+    // +0.0031) / 1.7620.
+    float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, minorAlpha);
+    float lod = prefilteredLod(sqrt(minorAlpha));
+    float tapAlpha = mix(minorAlpha, pow(floor(lod) / uPrefilteredMaxLod, 4.0f), t);
+    int n = int(clamp(ceil(1.5f * spread / max(tapAlpha, 1e-4f)), 2.0f, float(kMaxLobeTaps)));
     float fn = float(n);
     // At most 1.4 (tan 5.8): a tap at |x| >= pi / 2 would wrap round to the lobe's far side
     // (only nearly one-dimensional lobes of alpha ~ 1 reach this).
     float w = min(spread * sqrt(3.0f * (fn - 1.0f) / (fn + 1.0f)), 1.4f);
-    // The taps' source is chosen once per fragment: one loop in the common case.
-    float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, minorAlpha);
+    // The taps' source (t) is chosen once per fragment: one loop in the common case.
     // Tap i is along R + tan(-w + i step) axis; the tangents by the addition formula
     // tan(x + step) = (tan x + tan step) / (1 - tan x tan step): two tan() per fragment instead
     // of one per tap (-3.6% of the 720p sphere frame's CPU time on llvmpipe; the reference
@@ -284,7 +299,6 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
         }
     }
     if (t > 0.0f) {
-        float lod = prefilteredLod(sqrt(minorAlpha));
         float tanX = -tan(w);
         for (int i = 0; i < n; ++i) {
             wide += textureLod(uPrefiltered, envDirection(R + tanX * axis), lod).rgb;
