@@ -412,7 +412,10 @@ float specularLean(float alpha, float perceptualRoughness) {
 // 0.302/0.257, 74/0.55 0.282/0.299, 80/0.45 0.375/0.361; the whole table's total, 74/0.45 1.8762,
 // 74/0.5 1.8817, the sheen's own read 1.9148. Fade 0.4-0.6 (table total 1.8762; 0.3-0.5 1.8792,
 // red_plastic outdoor 0.027 -> 0.030; 0.2-0.5 1.8999; 0.5-0.7 1.8758, skin studio 0.032 ->
-// 0.035). The chain's uniform environment gives 1: the furnace is unchanged.
+// 0.035). Re-measured with the tap count from the lower level (table total 1.7498 at 0.4-0.6):
+// 0.4-0.5 1.7486, skin studio/outdoor 0.0335/0.0214 -> 0.0314/0.0223 (skin, roughness 0.5, is
+// the only preset inside 0.4-0.6; 0.45-0.55 leaves its weight at 0.5 and the table unchanged).
+// The chain's uniform environment gives 1: the furnace is unchanged.
 const float kGrazingAngle = 1.2915f;  // 74 degrees
 const float kGrazingRoughness = 0.45f;
 vec3 grazingLobeRadiance(vec3 N, vec3 T, vec3 V, float NoV, float perceptualRoughness,

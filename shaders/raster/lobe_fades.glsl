@@ -7,7 +7,7 @@
 #define PBR_RASTER_LOBE_FADES_GLSL
 
 // Schlick's grazing part B read toward the far horizon (grazingLobeRadiance).
-const vec2 kGrazingFade = vec2(0.4f, 0.6f);
+const vec2 kGrazingFade = vec2(0.4f, 0.5f);
 // The F0 A part of the roughest lobes from the diffuse moments (roughLobeRadiance).
 const vec2 kRoughLobeFade = vec2(0.8f, 0.9f);
 
