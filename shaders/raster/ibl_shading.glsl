@@ -205,6 +205,7 @@ vec3 horizonShiftedAxis(vec3 N, vec3 R, float alpha) {
 // dRdx, dRdy: R's change over the fragment (dFdx, dFdy), whose box footprint joins C.
 const float kLobeTapSpread = 0.6f;
 const int kMaxLobeTaps = 8;
+const float kLevelTaps = 5.0f;
 // lean: the lobe's axis is normalize(mix(N, R, lean)) (specularLean; 1 reads about R).
 vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alphaX, float alphaY,
                            vec3 dRdx, vec3 dRdy, float lean) {
@@ -274,11 +275,18 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     // 2 taps per width instead of 1.5 1.7464 (rough_aluminium studio -0.0009, the rest <=
     // 0.0004); kMaxLobeTaps 12 1.7447 (brushed_steel studio -0.0032 only); kLobeTapSpread 0.5 /
     // 0.7 1.8181 / 1.8003; the narrowing's fade 0.2-0.9 / 0.3-0.7 1.7462 (red_plastic outdoor
-    // +0.0031) / 1.7620.
+    // +0.0031) / 1.7620. Cost: the taps the lower level adds are capped at kLevelTaps (the count
+    // from minorAlpha keeps kMaxLobeTaps): 1280x720 red_plastic frame of `bench raster`, CPU ms,
+    // the same binary with three shader sets alternated (load ~5): before 109.1/116.5/117.0,
+    // uncapped 123.4/131.4/130.8 (+12%), cap 5 114.3/122.6/129.8 (+5%). Table total uncapped
+    // 1.7486, cap 5 1.7513 (brushed_steel outdoor +0.0008, the rest <= 0.0001), cap 4 1.7539;
+    // a global kMaxLobeTaps of 6 / 5 1.7582 / 1.7757 (brushed_steel studio 0.3946 / 0.4094).
     float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, minorAlpha);
     float lod = prefilteredLod(sqrt(minorAlpha));
-    float tapAlpha = mix(minorAlpha, pow(floor(lod) / uPrefilteredMaxLod, 4.0f), t);
-    int n = int(clamp(ceil(1.5f * spread / max(tapAlpha, 1e-4f)), 2.0f, float(kMaxLobeTaps)));
+    float levelAlpha = mix(minorAlpha, pow(floor(lod) / uPrefilteredMaxLod, 4.0f), t);
+    float minorTaps = ceil(1.5f * spread / max(minorAlpha, 1e-4f));
+    float levelTaps = min(ceil(1.5f * spread / max(levelAlpha, 1e-4f)), kLevelTaps);
+    int n = int(clamp(max(minorTaps, levelTaps), 2.0f, float(kMaxLobeTaps)));
     float fn = float(n);
     // At most 1.4 (tan 5.8): a tap at |x| >= pi / 2 would wrap round to the lobe's far side
     // (only nearly one-dimensional lobes of alpha ~ 1 reach this).
