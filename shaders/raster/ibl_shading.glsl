@@ -44,6 +44,8 @@ vec3 envDirection(vec3 d) { return rotateY(d, -uEnvRotation); }
 float prefilteredLod(float perceptualRoughness) {
     return sqrt(saturate(perceptualRoughness)) * uPrefilteredMaxLod;
 }
+// The GGX alpha prefiltered level `level` holds: prefilteredLod's inverse, alpha = roughness^2.
+float prefilterLevelAlpha(float level) { return pow(level / uPrefilteredMaxLod, 4.0f); }
 // d need not be unit: a cube lookup divides by its major axis.
 vec3 prefilteredRadiance(vec3 d, float perceptualRoughness) {
     return textureLod(uPrefiltered, envDirection(d), prefilteredLod(perceptualRoughness)).rgb;
@@ -283,7 +285,7 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     // a global kMaxLobeTaps of 6 / 5 1.7582 / 1.7757 (brushed_steel studio 0.3946 / 0.4094).
     float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, minorAlpha);
     float lod = prefilteredLod(sqrt(minorAlpha));
-    float levelAlpha = mix(minorAlpha, pow(floor(lod) / uPrefilteredMaxLod, 4.0f), t);
+    float levelAlpha = mix(minorAlpha, prefilterLevelAlpha(floor(lod)), t);
     float minorTaps = ceil(1.5f * spread / max(minorAlpha, 1e-4f));
     float levelTaps = min(ceil(1.5f * spread / max(levelAlpha, 1e-4f)), kLevelTaps);
     int n = int(clamp(max(minorTaps, levelTaps), 2.0f, float(kMaxLobeTaps)));
@@ -356,7 +358,7 @@ vec3 coatLobeRadiance(vec3 R, float alpha, vec3 dRdx, vec3 dRdy) {
     vec3 radiancePrevious = equirectFootprintRadiance(R, kFootprintScale * sharpAlpha);
     int levels = int(uPrefilteredMaxLod + 0.5f);
     for (int k = 1; k <= levels; ++k) {
-        float levelAlpha = pow(float(k) / uPrefilteredMaxLod, 4.0f);
+        float levelAlpha = prefilterLevelAlpha(float(k));
         float node = log(levelAlpha);
         if (node <= previous + 0.5f) continue;
         float mid = min(0.5f * (previous + node), top);
@@ -514,13 +516,16 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
 #else
     vec3 grazing = grazingLobeRadiance(N, T, V, NoV, p.perceptualRoughness, lobe);
 #endif
-    // The F0 A part of the roughest lobes from the diffuse moments (their maps are read anyway).
+    // The F0 A part of the roughest lobes from the diffuse moments (their maps are read anyway);
+    // the dielectric's reflection below keeps the GGX read (its Fresnel is the exact one, not
+    // the split F0 A + B this lobe was fitted for).
+    vec3 specularLobe = lobe;
 #if !defined(PBR_NO_DIFFUSE) && !defined(PBR_NO_ROUGH_LOBE)
     if (maxComponent(p.diffuseColor) > 0.0f)
-        lobe = mix(lobe, roughLobeRadiance(moments, NoV, p.perceptualRoughness),
-                   smoothstep(kRoughLobeFade.x, kRoughLobeFade.y, p.perceptualRoughness));
+        specularLobe = mix(lobe, roughLobeRadiance(moments, NoV, p.perceptualRoughness),
+                           smoothstep(kRoughLobeFade.x, kRoughLobeFade.y, p.perceptualRoughness));
 #endif
-    vec3 specular = lobe * p.specularF0 * dfg.x + grazing * dfg.y;
+    vec3 specular = specularLobe * p.specularF0 * dfg.x + grazing * dfg.y;
     // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
     // uniform), so it takes the cosine-weighted irradiance around N.
     if (p.energyCompensation)
@@ -528,7 +533,7 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
                  diffuseIrradiance(N);
     vec3 dielectric = vec3(0.0f);
 
-    // Transmission: the dielectric's reflection (the GGX lobe above, with the exact Fresnel) and
+    // Transmission: the dielectric's reflection (the GGX read above, with the exact Fresnel) and
     // the refracted lookups along a sphere's chords [4].
 #ifndef PBR_NO_TRANSMISSION
     if (p.transmissionWeight > 0.0f) {
@@ -585,8 +590,9 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     float lose = p.clearcoat * (1.0f - CLEARCOAT_F0);
     float coatSpecular = texture(uCoatLut, lutCoord(NoV, albedoRoughness)).z;
     // The F0 parts in the GGX lobe's read, the rest (Fw-weighted, grazing) in B's.
-    vec3 specularKept = lobe * (p.specularF0 * (keep * dfg.x - lose * (dfg.y - coatSpecular))) +
-                        grazing * (keep * dfg.y - lose * coatSpecular);
+    vec3 specularKept =
+        specularLobe * (p.specularF0 * (keep * dfg.x - lose * (dfg.y - coatSpecular))) +
+        grazing * (keep * dfg.y - lose * coatSpecular);
     float broadKept = keep - lose * coatLut.w / max(dfgDiffuse.z, 1e-6f);
     return coat + broadKept * broad + p.specularWeight * specularKept +
            (1.0f - p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV)) * dielectric;

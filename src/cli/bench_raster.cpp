@@ -264,7 +264,8 @@ void run(const BenchOptions& o) {
     // llvmpipe's) milliseconds of each frame.
     // With --baseline-shaders, a fourth: the default sphere again, its programs compiled from
     // another checkout's shaders (a shader change timed against its parent in one process,
-    // frames interleaved, which the machine's load cannot skew).
+    // frames interleaved, so that a change of the machine's load falls on both alike). The C++
+    // is this build's: the other shaders must take the same files and uniforms.
     const std::string models[] = {scene.model, (assetsDir() / "models" / "sphere.gltf").string(),
                                   "shaderball", scene.model};
     const int kModels = o.baselineShaders.empty() ? 3 : 4;
@@ -368,8 +369,17 @@ void setup(CLI::App& bench) {
     cmd->add_option("--baseline-shaders", options->baselineShaders,
                     "a data folder (a checkout: DIR/shaders) whose shaders draw the default sphere "
                     "in a fourth frame row, interleaved with the others: a shader change against "
-                    "its parent in one process")
-        ->check(CLI::ExistingDirectory);
+                    "its parent in one process (the shaders must take this build's files and "
+                    "uniforms, i.e. differ in shader code only)")
+        ->check([](const std::string& dir) {
+            for (const char* file : {"raster/sphere.frag", "raster/sphere.vert",
+                                     "raster/background.vert", "raster/background.frag"})
+                if (!std::filesystem::is_regular_file(std::filesystem::path(dir) / "shaders" /
+                                                      file))
+                    return dir + "/shaders/" + file +
+                           " is missing: not a checkout whose shaders this build can draw with";
+            return std::string();
+        });
     cmd->callback([options] { run(*options); });
 }
 

@@ -1,5 +1,6 @@
 #include "core/camera.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -32,6 +33,16 @@ glm::mat4 viewMatrix(const CameraFrame& frame) {
 
 glm::mat4 projectionMatrix(const CameraFrame& frame, float zNear, float zFar) {
     return glm::perspective(2.0f * std::atan(frame.tanHalfFovY), frame.aspect, zNear, zFar);
+}
+
+DepthRange depthRange(const CameraFrame& frame, glm::vec3 centre, float radius) {
+    const float centreDepth = glm::dot(centre - frame.eye, frame.forward);
+    DepthRange r;
+    r.zFar = std::max(centreDepth + 1.01f * radius, 1e-3f);
+    const float nearest = centreDepth - 1.01f * radius;
+    r.zNear = std::max(nearest, 1e-4f * r.zFar);
+    r.wholeInFront = nearest >= r.zNear;
+    return r;
 }
 
 }  // namespace pbr

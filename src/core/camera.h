@@ -46,4 +46,14 @@ inline glm::vec3 primaryRayDirection(const CameraFrame& frame, float px, float p
 glm::mat4 viewMatrix(const CameraFrame& frame);
 glm::mat4 projectionMatrix(const CameraFrame& frame, float zNear, float zFar);
 
+// Depth planes around a bounding sphere (centre, radius): tight planes keep 24-bit depth precise.
+// Depths are along frame.forward (an off-centre target puts the sphere's nearest point nearer
+// than its distance minus the radius). wholeInFront: the sphere lies beyond the near plane (it
+// was not clamped), so clipping cannot open a closed mesh and its back faces may be culled.
+struct DepthRange {
+    float zNear, zFar;
+    bool wholeInFront;
+};
+DepthRange depthRange(const CameraFrame& frame, glm::vec3 centre, float radius);
+
 }  // namespace pbr

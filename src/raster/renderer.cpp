@@ -251,21 +251,17 @@ void Renderer::setModel(const Mesh& mesh) {
 void Renderer::draw(const Scene& scene, const FrameTargets& targets, int width, int height) const {
     if (!ready()) throw Error("raster: draw() needs an environment and a model", 1);
     CameraFrame frame = cameraFrame(scene.camera, width, height);
-    // Depth range from the model's bounding sphere: tight planes keep 24-bit depth precise.
-    float centerDistance = glm::length(boundsCenter_ - frame.eye);
-    float zFar = centerDistance + 1.01f * boundsRadius_;
-    float nearestDistance = centerDistance - 1.01f * boundsRadius_;
-    float zNear = std::max(nearestDistance, 1e-4f * zFar);
-    glm::mat4 viewProjection = projectionMatrix(frame, zNear, zFar) * viewMatrix(frame);
+    const DepthRange depth = depthRange(frame, boundsCenter_, boundsRadius_);
+    glm::mat4 viewProjection = projectionMatrix(frame, depth.zNear, depth.zFar) * viewMatrix(frame);
 
     glBindFramebuffer(GL_FRAMEBUFFER, targets.multisampled);
     if (sphere_) {
         // The impostor computes each sample's coverage itself and shades once per pixel, as MSAA
         // does, so it writes the resolved pixel directly: its shading times the covered fraction
         // of the multisampled target's samples. The box resolve of those samples gave the same
-        // (bit-identical PNGs and EXRs measured), at the cost of per-sample writes, a
-        // multisampled clear and a blit (the blit alone was ~18 ms CPU of the 720p frame on
-        // llvmpipe).
+        // (measured bit-identical: 16 regression PNGs, the sunset gold scene's EXR), at the cost
+        // of per-sample writes, a multisampled clear and a blit (the blit alone was ~18 ms CPU
+        // of the 720p frame on llvmpipe).
         const SamplePattern pattern = boundSamplePattern();
         glBindFramebuffer(GL_FRAMEBUFFER, targets.resolved);
         drawModel(scene, frame, viewProjection, false, width, height, &pattern);
@@ -273,7 +269,7 @@ void Renderer::draw(const Scene& scene, const FrameTargets& targets, int width, 
         // Back faces of a closed mesh are hidden from an eye outside it; with the bounding
         // sphere wholly in front of the near plane (zNear not clamped) no clipping opens the
         // mesh.
-        drawModel(scene, frame, viewProjection, closed_ && nearestDistance >= zNear, width, height,
+        drawModel(scene, frame, viewProjection, closed_ && depth.wholeInFront, width, height,
                   nullptr);
         // The resolve averages the samples: radiance box-filtered, alpha = covered fraction.
         glBlitNamedFramebuffer(targets.multisampled, targets.resolved, 0, 0, width, height, 0, 0,
@@ -291,8 +287,9 @@ void Renderer::drawModel(const Scene& scene, const CameraFrame& frame,
     glViewport(0, 0, width, height);
     glDisable(GL_BLEND);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-    // Uncovered samples stay (0, 0, 0, 0): after the resolve, alpha is the coverage and the
-    // radiance is premultiplied by it, as the background's composite needs.
+    // Uncovered samples (pixels, for the sphere) stay (0, 0, 0, 0): after the resolve (or as
+    // the sphere writes them), alpha is the coverage and the radiance is premultiplied by it, as
+    // the background's composite needs.
     glEnable(GL_SCISSOR_TEST);
     glScissor(0, 0, width, height);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
@@ -344,9 +341,9 @@ void Renderer::drawBackground(const Scene& scene, const CameraFrame& frame,
     // model, model + (1 - alpha) background (premultiplied "over", Porter and Duff 1984), gives
     // the pixel that the background written into each uncovered sample and resolved gave, up
     // to float rounding: its fragment shader ran once per pixel, at the centre, then too. One
-    // blended write per pixel instead of a depth test and a write per uncovered sample: the
-    // 720p sphere frame, resolve included, went 113 -> 99 ms CPU on llvmpipe (README). Alpha
-    // stays the coverage.
+    // blended write per pixel instead of a depth test and a write per uncovered sample (when
+    // the sphere still went through the resolve, its 720p frame went 113 -> 99 ms CPU on
+    // llvmpipe). Alpha stays the coverage.
     glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);

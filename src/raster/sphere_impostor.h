@@ -14,7 +14,8 @@ struct SphereImpostor {
     // silhouette circle, circumscribing it, projected and grown by 1.5 pixels (a pixel is
     // shaded only where its centre is inside, and it must be wherever a sample is covered), or
     // the whole viewport (fullViewport) when that square would reach behind the near plane (an
-    // eye close to or inside the sphere).
+    // eye close to or inside the sphere, or the sphere behind the eye) or is too small to grow
+    // (a silhouette of well under a pixel).
     glm::vec4 hullCorners[4];
     bool fullViewport;
     // The ray through GL window position (x, y) is normalize(rayBase + x rayDx + y rayDy).

@@ -211,7 +211,8 @@ TEST(SphereImpostor, CameraRaysAreTheCamerasPrimaryRays) {
 // The impostor writes the resolved pixel itself: alpha = the share of the multisampled target's
 // samples whose rays hit (the shared sphereHit, as the tracer's primary rays), for every pixel,
 // centred and off-centre views. Samples within 1e-5 of grazing (the discriminant, ~1e-6 of
-// float rounding between GLSL and C++) may go either way; measured: no pixel differs.
+// float rounding between GLSL and C++) could go either way; measured: no pixel differs, and
+// none may.
 TEST(SphereImpostor, CoverageIsTheShareOfSampleRaysThatHit) {
     RasterFixture f("studio", "sphere");
     gl::Renderbuffer colour = gl::createRenderbuffer();
@@ -258,7 +259,7 @@ TEST(SphereImpostor, CoverageIsTheShareOfSampleRaysThatHit) {
                     partial, ambiguous, wrong);
         EXPECT_GT(partial, 50);  // measured 192 and 91
         EXPECT_EQ(wrong, 0) << "view " << view;
-        EXPECT_LE(ambiguous, 2) << "view " << view;
+        EXPECT_EQ(ambiguous, 0) << "view " << view;
     }
 }
 
@@ -266,7 +267,7 @@ TEST(SphereImpostor, CoverageIsTheShareOfSampleRaysThatHit) {
 // pixel sees the sphere, so its alpha is exactly 1 and the composite adds nothing; and the hull
 // holds the centre of every pixel that has a covered point (a 5x5 grid over the pixel, corners
 // included, stands for its samples). Pixel centres within 0.01 px of an edge are not judged.
-// Measured at the default 1280x720 view: 274680 of the disc's 279500 whole pixels skipped.
+// Measured at the default 1280x720 view: 328296 of the disc's 339496 whole pixels skipped.
 TEST(SphereImpostor, BackgroundHoleAndHullFitTheSilhouette) {
     struct View {
         int w, h;
@@ -276,6 +277,7 @@ TEST(SphereImpostor, BackgroundHoleAndHullFitTheSilhouette) {
     const View views[] = {{1280, 720, 4.2f, 0.0f, 0.0f, glm::vec3(0.0f)},
                           {128, 128, 4.2f, 30.0f, 15.0f, glm::vec3(0.0f)},
                           {96, 64, 3.1f, 40.0f, -25.0f, glm::vec3(0.2f, -0.1f, 0.3f)},
+                          {128, 96, 4.2f, 0.0f, 0.0f, glm::vec3(1.6f, 0.0f, 0.0f)},
                           {64, 64, 1.3f, 10.0f, 70.0f, glm::vec3(0.0f)},
                           {64, 64, 60.0f, 0.0f, 0.0f, glm::vec3(0.0f)}};
     for (const View& v : views) {
@@ -285,7 +287,10 @@ TEST(SphereImpostor, BackgroundHoleAndHullFitTheSilhouette) {
         camera.elevationDeg = v.elevation;
         camera.target = v.target;
         const CameraFrame frame = cameraFrame(camera, v.w, v.h);
-        const glm::mat4 viewProjection = projectionMatrix(frame, 0.1f, 100.0f) * viewMatrix(frame);
+        // The renderer's own depth planes: the hull's and the hole's fallbacks test the near one.
+        const DepthRange depth = depthRange(frame, glm::vec3(0.0f), 1.0f);
+        const glm::mat4 viewProjection =
+            projectionMatrix(frame, depth.zNear, depth.zFar) * viewMatrix(frame);
         const raster::SphereImpostor s = raster::sphereImpostor(frame, viewProjection, v.w, v.h);
         const raster::BackgroundCover cover =
             raster::backgroundCover(frame, viewProjection, v.w, v.h);
@@ -328,6 +333,38 @@ TEST(SphereImpostor, BackgroundHoleAndHullFitTheSilhouette) {
         if (v.distance == 4.2f) {
             EXPECT_GT(skipped, 0.9 * whole);
         }
+    }
+}
+
+// The depth planes hold the whole bounding sphere, measured along the view direction: with the
+// target off the sphere's centre its nearest point is nearer than |centre - eye| - radius (the
+// earlier planes put the near plane at 4.15 here, cutting a closed mesh whose back faces were
+// culled). Points on the sphere every 2 degrees; the planes may be loose by the 1% margin only.
+TEST(DepthRange, HoldsTheBoundingSphereFromAnOffCentreTarget) {
+    for (const glm::vec3 target :
+         {glm::vec3(0.0f), glm::vec3(3.0f, 0.0f, 0.0f), glm::vec3(0.0f, 2.0f, 1.0f)}) {
+        OrbitCamera camera;
+        camera.distance = 4.2f;
+        camera.azimuthDeg = 20.0f;
+        camera.target = target;
+        const CameraFrame frame = cameraFrame(camera, 64, 64);
+        const DepthRange range = depthRange(frame, glm::vec3(0.0f), 1.0f);
+        float nearest = 1e30f, farthest = -1e30f;
+        for (int i = 0; i <= 90; ++i)
+            for (int j = 0; j < 180; ++j) {
+                const float theta = glm::radians(2.0f * static_cast<float>(i));
+                const float phi = glm::radians(2.0f * static_cast<float>(j));
+                const glm::vec3 p(std::sin(theta) * std::cos(phi), std::cos(theta),
+                                  std::sin(theta) * std::sin(phi));
+                const float depth = glm::dot(p - frame.eye, frame.forward);
+                nearest = std::min(nearest, depth);
+                farthest = std::max(farthest, depth);
+            }
+        EXPECT_TRUE(range.wholeInFront);
+        EXPECT_LE(range.zNear, nearest);
+        EXPECT_GE(range.zFar, farthest);
+        EXPECT_GT(range.zNear, nearest - 0.011f);
+        EXPECT_LT(range.zFar, farthest + 0.011f);
     }
 }
 

@@ -82,10 +82,11 @@ TEST(EnvironmentMap, SampledDirectionIsTheDirectionOfItsUv) {
         // Measured: direction within 4.7e-7 of equirectDirectionFromUv (a few float ulps; libm's
         // sin and cos are ~1 ulp off themselves), unit length within 2.4e-7; pdf(direction)
         // differs from the reported density on 0-3 of the 1e5 samples, those whose direction
-        // rounds across a texel edge into a neighbour of another density (as in the test above).
+        // rounds across a texel edge into a neighbour of another density (as in the test above);
+        // the limit 10 is about 3x the worst measured.
         EXPECT_LT(maxError, 1e-6) << size[0] << "x" << size[1];
         EXPECT_LT(maxLength, 1e-6) << size[0] << "x" << size[1];
-        EXPECT_LT(mismatches, count / 1000) << size[0] << "x" << size[1];
+        EXPECT_LE(mismatches, 10) << size[0] << "x" << size[1];
         std::printf("%dx%d: direction %.3g, length %.3g, density mismatches %d of %d\n", size[0],
                     size[1], maxError, maxLength, mismatches, count);
     }
