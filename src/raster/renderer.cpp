@@ -399,7 +399,8 @@ void Renderer::drawSphere(const gl::Program& shading, const SamplePattern& patte
                           const CameraFrame& frame, const glm::mat4& viewProjection, int width,
                           int height) const {
     const SphereImpostor impostor = sphereImpostor(frame, viewProjection, width, height);
-    glUniform4fv(shading.location("uHullCorners"), 4, &impostor.hullCorners[0].x);
+    glUniform4fv(shading.location("uHullCorners"), impostor.hullCornerCount,
+                 &impostor.hullCorners[0].x);
     shading.set("uRayBase", impostor.rayBase);
     shading.set("uRayDx", impostor.rayDx);
     shading.set("uRayDy", impostor.rayDy);
@@ -408,7 +409,7 @@ void Renderer::drawSphere(const gl::Program& shading, const SamplePattern& patte
     glUniform2fv(shading.location("uSamplePositions"), pattern.count, &pattern.positions[0].x);
     glDisable(GL_CULL_FACE);
     glBindVertexArray(emptyVao_.id());
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glDrawArrays(GL_TRIANGLE_FAN, 0, impostor.hullCornerCount);
 }
 
 Image Renderer::render(const Scene& scene, const RenderSettings& settings) {

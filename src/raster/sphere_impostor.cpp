@@ -111,24 +111,28 @@ SphereImpostor sphereImpostor(const CameraFrame& frame, const glm::mat4& viewPro
     const float margin = 1.05f * eyeDistance * std::sqrt(2.0f) * step + 1e-5f;
     s.quadMissDiscriminant = 1.0f - (1.0f + margin) * (1.0f + margin);
 
-    // A square circumscribing the silhouette circle (corners at sqrt(2) its radius), grown by
-    // kEdgePixels on the screen: it holds the centre of every pixel with a covered sample.
+    // An octagon circumscribing the silhouette circle (corners at 1 / cos(pi / 8) its radius),
+    // grown by kEdgePixels on the screen: it holds the centre of every pixel with a covered
+    // sample.
+    constexpr int kSides = SphereImpostor::kMaxHullCorners;
     s.fullViewport = eyeDistance < kMinHullDistance;
-    glm::vec2 square[4], hull[4], centre;
+    glm::vec2 polygon[kSides], hull[kSides], centre;
     if (!s.fullViewport)
-        s.fullViewport = !projectSilhouettePolygon(frame, viewProjection, w, h, 4, std::sqrt(2.0f),
-                                                   0.5f, square, centre) ||
-                         !offsetConvexPolygon(square, 4, centre, kEdgePixels, hull);
+        s.fullViewport = !projectSilhouettePolygon(frame, viewProjection, w, h, kSides,
+                                                   1.0f / std::cos(3.14159265f / kSides), 0.5f,
+                                                   polygon, centre) ||
+                         !offsetConvexPolygon(polygon, kSides, centre, kEdgePixels, hull);
+    s.hullCornerCount = kSides;
     if (s.fullViewport) {
+        s.hullCornerCount = 4;
         hull[0] = glm::vec2(0.0f, 0.0f);
         hull[1] = glm::vec2(w, 0.0f);
         hull[2] = glm::vec2(w, h);
         hull[3] = glm::vec2(0.0f, h);
     }
-    // Cyclic order to triangle-strip order. No depth is tested: z = 0.
-    const int strip[4] = {0, 1, 3, 2};
-    for (int i = 0; i < 4; ++i)
-        s.hullCorners[i] = glm::vec4(windowToNdc(hull[strip[i]], w, h), 0.0f, 1.0f);
+    // No depth is tested: z = 0.
+    for (int i = 0; i < s.hullCornerCount; ++i)
+        s.hullCorners[i] = glm::vec4(windowToNdc(hull[i], w, h), 0.0f, 1.0f);
     return s;
 }
 

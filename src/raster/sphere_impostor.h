@@ -10,13 +10,17 @@
 namespace pbr::raster {
 
 struct SphereImpostor {
-    // Clip-space corners of the hull, triangle-strip order: a square in the plane of the
-    // silhouette circle, circumscribing it, projected and grown by 1.5 pixels (a pixel is
-    // shaded only where its centre is inside, and it must be wherever a sample is covered), or
-    // the whole viewport (fullViewport) when that square would reach behind the near plane (an
-    // eye close to or inside the sphere, or the sphere behind the eye) or is too small to grow
-    // (a silhouette of well under a pixel).
-    glm::vec4 hullCorners[4];
+    // Clip-space corners of the hull, in order round it (a triangle fan): an octagon in the
+    // plane of the silhouette circle, circumscribing it, projected and grown by 1.5 pixels (a
+    // pixel is shaded only where its centre is inside, and it must be wherever a sample is
+    // covered), or the whole viewport (fullViewport, 4 corners) when that octagon would reach
+    // behind the near plane (an eye close to or inside the sphere, or the sphere behind the
+    // eye) or is too small to grow (a silhouette of well under a pixel). An octagon holds 1.055
+    // times the disc's area, a square 1.27: the quads outside the disc are discarded early, but
+    // each is rasterized and tested.
+    static constexpr int kMaxHullCorners = 8;
+    glm::vec4 hullCorners[kMaxHullCorners];
+    int hullCornerCount;
     bool fullViewport;
     // The ray through GL window position (x, y) is normalize(rayBase + x rayDx + y rayDy).
     glm::vec3 rayBase, rayDx, rayDy;

@@ -294,11 +294,10 @@ TEST(SphereImpostor, BackgroundHoleAndHullFitTheSilhouette) {
         const raster::SphereImpostor s = raster::sphereImpostor(frame, viewProjection, v.w, v.h);
         const raster::BackgroundCover cover =
             raster::backgroundCover(frame, viewProjection, v.w, v.h);
-        glm::vec2 hull[4], coverWindow[raster::BackgroundCover::kMaxVertices];
-        for (int i = 0; i < 4; ++i)
+        glm::vec2 hull[raster::SphereImpostor::kMaxHullCorners],
+            coverWindow[raster::BackgroundCover::kMaxVertices];
+        for (int i = 0; i < s.hullCornerCount; ++i)
             hull[i] = ndcToWindow(glm::vec2(s.hullCorners[i]) / s.hullCorners[i].w, v.w, v.h);
-        // The strip's corners in order round the quadrilateral.
-        const glm::vec2 hullLoop[4] = {hull[0], hull[1], hull[3], hull[2]};
         for (int i = 0; i < cover.vertexCount; ++i)
             coverWindow[i] = ndcToWindow(cover.vertices[i], v.w, v.h);
         int skipped = 0, whole = 0, badHole = 0, badHull = 0;
@@ -320,7 +319,7 @@ TEST(SphereImpostor, BackgroundHoleAndHullFitTheSilhouette) {
                     ++skipped;
                     badHole += hits < 25 ? 1 : 0;
                 }
-                const bool inHull = insideConvexPolygon(centre, hullLoop, 4, 0.01f);
+                const bool inHull = insideConvexPolygon(centre, hull, s.hullCornerCount, 0.01f);
                 badHull += hits > 0 && !inHull ? 1 : 0;
             }
         std::printf("%dx%d at distance %.1f: %d of %d whole pixels skip the background\n", v.w, v.h,
