@@ -46,6 +46,14 @@ float prefilteredLod(float perceptualRoughness) {
 }
 // The GGX alpha prefiltered level `level` holds: prefilteredLod's inverse, alpha = roughness^2.
 float prefilterLevelAlpha(float level) { return pow(level / uPrefilteredMaxLod, 4.0f); }
+
+// The unit tangent toward V (V's azimuth about N), or T where V is along N.
+vec3 towardView(vec3 N, vec3 T, vec3 V, float NoV) {
+    vec3 toward = V - N * NoV;
+    float len2 = dot(toward, toward);
+    return len2 > 1e-8f ? toward * inversesqrt(len2) : T;
+}
+
 // d need not be unit: a cube lookup divides by its major axis.
 vec3 prefilteredRadiance(vec3 d, float perceptualRoughness) {
     return textureLod(uPrefiltered, envDirection(d), prefilteredLod(perceptualRoughness)).rgb;
@@ -150,9 +158,7 @@ const float kSheenRoughness = 0.5f;
 const float kSheenRoughnessSlope = -1.96f;
 const float kSheenCentroidNormalScale = 0.7f;
 vec3 sheenRadiance(vec3 N, vec3 T, vec3 V, float NoV) {
-    vec3 toward = V - N * NoV;
-    float len2 = dot(toward, toward);
-    toward = len2 > 1e-8f ? toward * inversesqrt(len2) : T;
+    vec3 toward = towardView(N, T, V, NoV);
     vec2 c = sheenCentroid(NoV);
     float roughness = kSheenRoughness + kSheenRoughnessSlope * (length(c) - 0.867f);
     return prefilteredRadiance(normalize(kSheenCentroidNormalScale * c.x * N + c.y * toward),
@@ -213,9 +219,7 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
                            vec3 dRdx, vec3 dRdy, float lean) {
     vec3 R = normalize(mix(N, reflect(-V, N), lean));
     R = horizonShiftedAxis(N, R, sqrt(alphaX * alphaY));
-    vec3 along = V - N * NoV;
-    float len2 = dot(along, along);
-    along = len2 > 1e-8f ? along * inversesqrt(len2) : T;
+    vec3 along = towardView(N, T, V, NoV);
     vec3 across = cross(N, along);
     vec2 a = vec2(dot(along, T), dot(along, B));
     vec2 c = vec2(dot(across, T), dot(across, B));
@@ -432,9 +436,7 @@ vec3 grazingLobeRadiance(vec3 N, vec3 T, vec3 V, float NoV, float perceptualRoug
                          vec3 lobe) {
     float w = smoothstep(kGrazingFade.x, kGrazingFade.y, perceptualRoughness);
     if (w <= 0.0f) return lobe;
-    vec3 toward = V - N * NoV;
-    float len2 = dot(toward, toward);
-    toward = len2 > 1e-8f ? toward * inversesqrt(len2) : T;
+    vec3 toward = towardView(N, T, V, NoV);
     vec3 d = cos(kGrazingAngle) * N - sin(kGrazingAngle) * toward;
     return mix(lobe, prefilteredRadiance(d, kGrazingRoughness), w);
 }

@@ -44,7 +44,7 @@ bool projectSilhouettePolygon(const CameraFrame& frame, const glm::mat4& viewPro
     if (!toWindow(centre, windowCentre)) return false;
     for (int i = 0; i < sides; ++i) {
         const float angle =
-            6.28318530718f * (static_cast<float>(i) + phase) / static_cast<float>(sides);
+            shading::TWO_PI * (static_cast<float>(i) + phase) / static_cast<float>(sides);
         if (!toWindow(centre + std::cos(angle) * u + std::sin(angle) * v, window[i])) return false;
     }
     return true;
@@ -119,7 +119,7 @@ SphereImpostor sphereImpostor(const CameraFrame& frame, const glm::mat4& viewPro
     glm::vec2 polygon[kSides], hull[kSides], centre;
     if (!s.fullViewport)
         s.fullViewport = !projectSilhouettePolygon(frame, viewProjection, w, h, kSides,
-                                                   1.0f / std::cos(3.14159265f / kSides), 0.5f,
+                                                   1.0f / std::cos(shading::PI / kSides), 0.5f,
                                                    polygon, centre) ||
                          !offsetConvexPolygon(polygon, kSides, centre, kEdgePixels, hull);
     s.hullCornerCount = kSides;
