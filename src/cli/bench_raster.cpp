@@ -49,6 +49,7 @@ struct BenchOptions {
     bool framesOnly = false;  // --frames-only: only the frame rows (one bake, no cold start)
     // --baseline-shaders DIR: a fourth frame row, the default sphere shaded by DIR/shaders.
     std::string baselineShaders;
+    bool sphereOnly = false;  // --sphere-only: no mesh rows (the sphere and the baseline's)
 };
 
 // The 1-minute load average: the figures below are wall times on a shared machine.
@@ -272,7 +273,9 @@ void run(const BenchOptions& o) {
     std::unique_ptr<raster::Renderer> more[3];
     raster::Renderer* renderers[4] = {&renderer};
     std::vector<double> frames[4], framesCpu[4];
+    auto skipped = [&o](int m) { return o.sphereOnly && (m == 1 || m == 2); };
     for (int m = 0; m < kModels; ++m) {
+        if (skipped(m)) continue;
         if (m > 0) {
             more[m - 1] = std::make_unique<raster::Renderer>();
             renderers[m] = more[m - 1].get();
@@ -297,6 +300,7 @@ void run(const BenchOptions& o) {
     for (int i = 0; i < o.frames; ++i) {
         scene.camera.azimuthDeg = static_cast<float>(i) * 3.0f;  // as an orbiting user would
         for (int m = 0; m < kModels; ++m) {
+            if (skipped(m)) continue;
             LapClock clock;
             renderers[m]->draw(scene, targets, width, height);
             glFinish();
@@ -335,12 +339,14 @@ void run(const BenchOptions& o) {
         "shaderball (mesh; 4x MSAA + resolve)",
         "sphere shaded by the baseline shaders in " + o.baselineShaders + "/shaders"};
     for (int m = 0; m < kModels; ++m)
-        std::printf(
-            "| frame: draw() at %dx%d, 4 samples per pixel, background included, %s | %.1f ms (CPU "
-            "%.1f ms) | %s "
-            "| %d |\n",
-            width, height, rowNames[m].c_str(), median(frames[m]), median(framesCpu[m]),
-            m == 0 ? "<= 33 ms" : "-", o.frames);
+        if (!skipped(m))
+            std::printf(
+                "| frame: draw() at %dx%d, 4 samples per pixel, background included, %s | %.1f ms "
+                "(CPU "
+                "%.1f ms) | %s "
+                "| %d |\n",
+                width, height, rowNames[m].c_str(), median(frames[m]), median(framesCpu[m]),
+                m == 0 ? "<= 33 ms" : "-", o.frames);
 
     if (coldStarts) {
         std::printf("\ncold start (caches warm), one run with --stage-times:%s\n",
@@ -366,6 +372,8 @@ void setup(CLI::App& bench) {
                   "only the IBL precompute's per-stage table (no cold start, no frames)");
     cmd->add_flag("--frames-only", options->framesOnly,
                   "only the 1280x720 frame rows (one untimed bake, no cold start)");
+    cmd->add_flag("--sphere-only", options->sphereOnly,
+                  "only the default sphere's frame row (and the baseline's): no mesh rows");
     cmd->add_option("--baseline-shaders", options->baselineShaders,
                     "a data folder (a checkout: DIR/shaders) whose shaders draw the default sphere "
                     "in a fourth frame row, interleaved with the others: a shader change against "
