@@ -72,10 +72,12 @@ vec3 prefilteredRadiance(vec3 d, float perceptualRoughness) {
 // 2.1649; 1.41 / 2: 2.1600; 1.41 / 4: 2.1860 (glass outdoor 0.0335); as here (2.187 / 1.67):
 // chrome 0.0091/0.0126, glass 0.1608/0.0208, total 2.1601. Below kSharpAlpha.x the taps read
 // the source equirect, above kSharpAlpha.y the prefiltered chain, whose levels 0 and 1 (128^2
-// and 64^2 faces) blur more than such lobes.
+// and 64^2 faces) blur more than such lobes (kSharpAlpha: lobe_fades.glsl). PBR_NO_SHARP_LOBE:
+// the renderer's variant for a material whose lobes are all wider than kSharpAlpha.y at every
+// view, where the equirect reads' weight is exactly 0 (llvmpipe ran them masked: 10% of the
+// red_plastic 720p frame's CPU time).
 const float kFootprintScale = 2.187f;
 const float kPixelFootprint = 8.0f / (kFootprintScale * kFootprintScale);
-const vec2 kSharpAlpha = vec2(0.002f, 0.008f);
 // The source equirect averaged over a round footprint `width` radians across about d, through
 // the equirect's own mips (textureGrad with the mapping's analytic Jacobian, so the u seam and
 // the rows' shrinking azimuth are handled): the map the tracer reads, without the cube's
@@ -235,7 +237,8 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     // 2.2021; 0.3-0.9 2.0616: rough_aluminium studio/outdoor 0.194/0.141 -> 0.165/0.118,
     // car_paint 0.140/0.070 -> 0.134/0.055, brushed_steel 0.396/0.090 -> 0.391/0.085, skin
     // 0.040/0.027 -> 0.035/0.021, red_plastic 0.048/0.031 -> 0.047/0.027 against 0.3-0.5.
-    float q = mix(NoV, 1.0f, smoothstep(0.3f, 0.9f, sqrt(sqrt(alphaX * alphaY))));
+    float q = mix(NoV, 1.0f,
+                  smoothstep(kNarrowingFade.x, kNarrowingFade.y, sqrt(sqrt(alphaX * alphaY))));
     float cpp = dot(c * c, s2) * q * q;
     float cdp = dot(a * c, s2) * q;
     // The pixel's footprint: the tracer box-filters each pixel, so R sweeps dRdx, dRdy over it;
@@ -304,6 +307,7 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     // table unchanged to 1e-4).
     float tanStep = tan(2.0f * w / (fn - 1.0f));
     vec3 sharp = vec3(0.0f), wide = vec3(0.0f);
+#ifndef PBR_NO_SHARP_LOBE
     if (t < 1.0f) {
         float tanX = -tan(w);
         for (int i = 0; i < n; ++i) {
@@ -312,6 +316,7 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
             tanX = (tanX + tanStep) / (1.0f - tanX * tanStep);
         }
     }
+#endif
     if (t > 0.0f) {
         float tanX = -tan(w);
         for (int i = 0; i < n; ++i) {
@@ -328,7 +333,11 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
 vec3 footprintLobeRadiance(vec3 d, float alpha, vec3 ddx, vec3 ddy) {
     float a = sqrt(alpha * alpha + kPixelFootprint * (dot(ddx, ddx) + dot(ddy, ddy)) / 48.0f);
     float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, a);
+#ifdef PBR_NO_SHARP_LOBE
+    vec3 sharp = vec3(0.0f);
+#else
     vec3 sharp = t < 1.0f ? equirectFootprintRadiance(d, kFootprintScale * a) : vec3(0.0f);
+#endif
     vec3 wide = t > 0.0f ? prefilteredRadiance(d, sqrt(a)) : vec3(0.0f);
     return mix(sharp, wide, t);
 }
@@ -477,16 +486,27 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     if (p.model == MATERIAL_MODEL_LAMBERT) return p.diffuseColor * diffuseIrradiance(N);
 
     vec3 R = reflect(-V, N);
+    // PBR_ISOTROPIC: the renderer's variant for alphaX == alphaY with msRoughness the perceptual
+    // roughness (to 1e-6, a 3e-5 texel shift in the LUT's rows): one LUT read serves the specular
+    // and the diffuse albedos, and the anisotropic roughness (a select: both sides ran) is gone.
+#ifdef PBR_ISOTROPIC
+    float albedoRoughness = p.msRoughness;
+#else
     float albedoRoughness = p.alphaX == p.alphaY
                                 ? p.msRoughness
                                 : anisotropicAlbedoRoughness(T, B, V, p.alphaX, p.alphaY);
+#endif
     vec4 dfg = texture(uDfgLut, lutCoord(NoV, albedoRoughness));
     // x: sheen albedo (the same in every row), w: the Burley albedo's Fw-weighted part.
     vec4 coatLut = texture(uCoatLut, lutCoord(NoV, p.perceptualRoughness));
 
     // Diffuse: Burley's and the HK lobe from the moments [6]; sheen as its albedo x a
     // prefiltered lobe beside its centroid.
+#ifdef PBR_ISOTROPIC
+    vec4 dfgDiffuse = dfg;
+#else
     vec4 dfgDiffuse = texture(uDfgLut, lutCoord(NoV, p.perceptualRoughness));
+#endif
     // The near-diffuse lobes under a clearcoat: Burley/HK diffuse, sheen and multiple scattering.
     // Metals have no diffuse lobe: PBR_NO_DIFFUSE (surface_shading.glsl) makes this test a
     // constant and drops the three moment reads.
@@ -529,10 +549,20 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
 #endif
     vec3 specular = specularLobe * p.specularF0 * dfg.x + grazing * dfg.y;
     // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
-    // uniform), so it takes the cosine-weighted irradiance around N.
+    // uniform), so it takes the cosine-weighted irradiance around N. Its albedo's 1 - E(NoV):
+    // isotropic lobes take the split sum's own E = A + B (the LUT read above, at msRoughness),
+    // so that a uniform environment sums F0 A + B + F_ms (1 - A - B) with F0 = 1 to exactly 1,
+    // instead of four texel reads of the tracer's table (an estimate of the same integral;
+    // furnace relMAE copper 0.0012 -> 0.0008, polished_gold 0.0007 -> 0.0004; red_plastic 3% of
+    // its frame's CPU time). Anisotropic ones read the table at msRoughness (the LUT was read at
+    // anisotropicAlbedoRoughness: brushed_steel furnace 0.0057 -> 0.0185 with A + B).
+#ifdef PBR_ISOTROPIC
+    float energyLoss = max(1.0f - dfg.x - dfg.y, 0.0f);
+#else
+    float energyLoss = ggxEnergyLoss(NoV, p.msRoughness);
+#endif
     if (p.energyCompensation)
-        broad += p.specularWeight * p.msFresnel * ggxEnergyLoss(NoV, p.msRoughness) *
-                 diffuseIrradiance(N);
+        broad += p.specularWeight * p.msFresnel * energyLoss * diffuseIrradiance(N);
     vec3 dielectric = vec3(0.0f);
 
     // Transmission: the dielectric's reflection (the GGX read above, with the exact Fresnel) and

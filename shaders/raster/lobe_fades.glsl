@@ -2,7 +2,8 @@
 // for rough lobes (the measurements that chose them are next to their use there). The renderer
 // reads the same file (src/raster/renderer.cpp) to compile a read out for a material below its
 // range, where its weight is exactly 0: llvmpipe runs both sides of a branch, and the grazing
-// read cost red_plastic's frame a prefiltered lookup per pixel it then discarded.
+// read cost red_plastic's frame a prefiltered lookup per pixel it then discarded. The same holds
+// for the equirect taps of the sharp lobes (kSharpAlpha) on a material too rough to have any.
 #ifndef PBR_RASTER_LOBE_FADES_GLSL
 #define PBR_RASTER_LOBE_FADES_GLSL
 
@@ -10,5 +11,12 @@
 const vec2 kGrazingFade = vec2(0.4f, 0.5f);
 // The F0 A part of the roughest lobes from the diffuse moments (roughLobeRadiance).
 const vec2 kRoughLobeFade = vec2(0.8f, 0.9f);
+
+// The GGX alpha range over which the lobes' taps move from the source equirect to the
+// prefiltered chain (reflectedLobeRadiance, footprintLobeRadiance).
+const vec2 kSharpAlpha = vec2(0.002f, 0.008f);
+// The geometric-mean perceptual roughness sqrt(sqrt(alphaX alphaY)) over which the reflected
+// lobe's narrowing across the plane of incidence (NoV) fades out (reflectedLobeRadiance).
+const vec2 kNarrowingFade = vec2(0.3f, 0.9f);
 
 #endif  // PBR_RASTER_LOBE_FADES_GLSL

@@ -163,6 +163,20 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p, bool s
         defines.push_back("PBR_NO_GRAZING_LOBE");
     if (!lambert && p.perceptualRoughness <= fades::kRoughLobeFade.x)
         defines.push_back("PBR_NO_ROUGH_LOBE");
+    // The sharp lobes' equirect taps (ibl_shading.glsl): the reflected lobe's minor alpha is at
+    // least min(alphaX, alphaY) times its narrowing q = mix(NoV, 1, fade) >= fade (the pixel's
+    // footprint only widens it), a transmitted lobe's at least sqrt(alphaX alphaY); the factor
+    // 2 keeps float rounding in the shader's eigenvalues far from the fade's end.
+    const float narrowing = glm::smoothstep(fades::kNarrowingFade.x, fades::kNarrowingFade.y,
+                                            std::sqrt(std::sqrt(p.alphaX * p.alphaY)));
+    if (!lambert && std::min(p.alphaX, p.alphaY) * narrowing >= 2.0f * fades::kSharpAlpha.y)
+        defines.push_back("PBR_NO_SHARP_LOBE");
+    // One DFG read for the specular and diffuse albedos, E = A + B for the multiple-scattering
+    // lobe (ibl_shading.glsl): isotropic, and msRoughness (sqrt(sqrt(alphaX alphaY))) the
+    // roughness itself up to float rounding (not where GGX_ALPHA_MIN raised the alphas).
+    if (!lambert && p.alphaX == p.alphaY &&
+        std::abs(p.msRoughness - p.perceptualRoughness) <= 1e-6f)
+        defines.push_back("PBR_ISOTROPIC");
     std::string key = sphere ? "sphere " : "mesh ";
     for (const std::string& define : defines) key += define + " ";
     auto it = shadingVariants_.find(key);
