@@ -73,9 +73,9 @@ vec3 prefilteredRadiance(vec3 d, float perceptualRoughness) {
 // chrome 0.0091/0.0126, glass 0.1608/0.0208, total 2.1601. Below kSharpAlpha.x the taps read
 // the source equirect, above kSharpAlpha.y the prefiltered chain, whose levels 0 and 1 (128^2
 // and 64^2 faces) blur more than such lobes (kSharpAlpha: lobe_fades.glsl). PBR_NO_SHARP_LOBE:
-// the renderer's variant for a material whose lobes are all wider than kSharpAlpha.y at every
-// view, where the equirect reads' weight is exactly 0 (llvmpipe ran them masked: 10% of the
-// red_plastic 720p frame's CPU time).
+// the renderer's variant for a material whose lobes are wider than kSharpAlpha.y at every view
+// but the rim's (renderer.cpp), where the equirect reads' weight is 0: llvmpipe ran them
+// masked, 9-10% of the red_plastic 720p frame's CPU time.
 const float kFootprintScale = 2.187f;
 const float kPixelFootprint = 8.0f / (kFootprintScale * kFootprintScale);
 // The source equirect averaged over a round footprint `width` radians across about d, through

@@ -18,5 +18,9 @@ const vec2 kSharpAlpha = vec2(0.002f, 0.008f);
 // The geometric-mean perceptual roughness sqrt(sqrt(alphaX alphaY)) over which the reflected
 // lobe's narrowing across the plane of incidence (NoV) fades out (reflectedLobeRadiance).
 const vec2 kNarrowingFade = vec2(0.3f, 0.9f);
+// The views nearer grazing than this NoV may lose the sharp lobes' equirect taps: a rough
+// material (GGX alpha >= ~0.1) needs them only on the rim of a curved model, NoV alpha <
+// kSharpAlpha.y (renderer.cpp; the measured cost of this bound in the reference table there).
+const float kSharpGrazingNoV = 0.15f;
 
 #endif  // PBR_RASTER_LOBE_FADES_GLSL

@@ -164,12 +164,18 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p, bool s
     if (!lambert && p.perceptualRoughness <= fades::kRoughLobeFade.x)
         defines.push_back("PBR_NO_ROUGH_LOBE");
     // The sharp lobes' equirect taps (ibl_shading.glsl): the reflected lobe's minor alpha is at
-    // least min(alphaX, alphaY) times its narrowing q = mix(NoV, 1, fade) >= fade (the pixel's
-    // footprint only widens it), a transmitted lobe's at least sqrt(alphaX alphaY); the factor
-    // 2 keeps float rounding in the shader's eigenvalues far from the fade's end.
+    // least min(alphaX, alphaY) times its narrowing q = mix(NoV, 1, fade) (the pixel's footprint
+    // only widens it), a transmitted lobe's at least sqrt(alphaX alphaY); the factor 2 keeps
+    // float rounding in the shader's eigenvalues far from the fade's end. q is taken at
+    // kSharpGrazingNoV, not 0: red_plastic then loses the taps on its rim (NoV < 0.047), the
+    // frame's CPU time -9%; car_paint (bound 0.012, inside the factor 2) loses none. Reference
+    // table: only red_plastic furnace 0.0019 -> 0.0020. Taking brushed_steel and copper too
+    // (min(alphaX, alphaY) >= 0.06) raised their furnace cells by 0.0014 and 0.0016.
     const float narrowing = glm::smoothstep(fades::kNarrowingFade.x, fades::kNarrowingFade.y,
                                             std::sqrt(std::sqrt(p.alphaX * p.alphaY)));
-    if (!lambert && std::min(p.alphaX, p.alphaY) * narrowing >= 2.0f * fades::kSharpAlpha.y)
+    const float minorAlphaFloor =
+        std::min(p.alphaX, p.alphaY) * glm::mix(fades::kSharpGrazingNoV, 1.0f, narrowing);
+    if (!lambert && minorAlphaFloor >= 2.0f * fades::kSharpAlpha.y)
         defines.push_back("PBR_NO_SHARP_LOBE");
     // One DFG read for the specular and diffuse albedos, E = A + B for the multiple-scattering
     // lobe (ibl_shading.glsl): isotropic, and msRoughness (sqrt(sqrt(alphaX alphaY))) the
