@@ -82,8 +82,8 @@ const float kPixelFootprint = 8.0f / (kFootprintScale * kFootprintScale);
 // the equirect's own mips (textureGrad with the mapping's analytic Jacobian, so the u seam and
 // the rows' shrinking azimuth are handled): the map the tracer reads, without the cube's
 // resampling and the mirror level's halved resolution.
-vec3 equirectFootprintRadiance(vec3 d, float width) {
-    vec3 e = envDirection(d);
+// e: the direction in the map's frame (envDirection).
+vec3 equirectFootprintRadianceAt(vec3 e, float width) {
     vec3 t1 =
         normalize(abs(e.y) < 0.999f ? cross(e, vec3(0.0f, 1.0f, 0.0f)) : vec3(1.0f, 0.0f, 0.0f));
     vec3 t2 = cross(e, t1);
@@ -92,6 +92,9 @@ vec3 equirectFootprintRadiance(vec3 d, float width) {
     vec2 g1 = vec2((-e.z * t1.x + e.x * t1.z) / (TWO_PI * rxz2), -t1.y / (PI * sqrt(rxz2)));
     vec2 g2 = vec2((-e.z * t2.x + e.x * t2.z) / (TWO_PI * rxz2), -t2.y / (PI * sqrt(rxz2)));
     return textureGrad(uEquirect, equirectUvFromDirection(e), g1 * width, g2 * width).rgb;
+}
+vec3 equirectFootprintRadiance(vec3 d, float width) {
+    return equirectFootprintRadianceAt(envDirection(d), width);
 }
 vec3 diffuseIrradiance(vec3 n) { return textureLod(uIrradiance, envDirection(n), 0.0f).rgb; }
 
@@ -306,13 +309,17 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     // of one per tap (-3.6% of the 720p sphere frame's CPU time on llvmpipe; the reference
     // table unchanged to 1e-4).
     float tanStep = tan(2.0f * w / (fn - 1.0f));
+    // The taps in the map's frame: the rotation is linear, so R and the axis are turned once,
+    // not every tap (rotateY's cos and sin per tap were 8-10% of the red_plastic 720p frame's
+    // CPU time; the same directions to rounding).
+    vec3 envR = envDirection(R), envAxis = envDirection(axis);
     vec3 sharp = vec3(0.0f), wide = vec3(0.0f);
 #ifndef PBR_NO_SHARP_LOBE
     if (t < 1.0f) {
         float tanX = -tan(w);
         for (int i = 0; i < n; ++i) {
-            sharp += equirectFootprintRadiance(normalize(R + tanX * axis),
-                                               kFootprintScale * minorAlpha);
+            sharp += equirectFootprintRadianceAt(normalize(envR + tanX * envAxis),
+                                                 kFootprintScale * minorAlpha);
             tanX = (tanX + tanStep) / (1.0f - tanX * tanStep);
         }
     }
@@ -320,7 +327,7 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     if (t > 0.0f) {
         float tanX = -tan(w);
         for (int i = 0; i < n; ++i) {
-            wide += textureLod(uPrefiltered, envDirection(R + tanX * axis), lod).rgb;
+            wide += textureLod(uPrefiltered, envR + tanX * envAxis, lod).rgb;
             tanX = (tanX + tanStep) / (1.0f - tanX * tanStep);
         }
     }
@@ -370,6 +377,7 @@ vec3 coatLobeRadiance(vec3 R, float alpha, vec3 dRdx, vec3 dRdy) {
         sqrt(alpha * alpha + kPixelFootprint * (dot(dRdx, dRdx) + dot(dRdy, dRdy)) / 48.0f);
     vec3 radiancePrevious = equirectFootprintRadiance(R, kFootprintScale * sharpAlpha);
     int levels = int(uPrefilteredMaxLod + 0.5f);
+    vec3 envR = envDirection(R);  // once, not per level (reflectedLobeRadiance's taps)
     for (int k = 1; k <= levels; ++k) {
         float levelAlpha = prefilterLevelAlpha(float(k));
         float node = log(levelAlpha);
@@ -379,7 +387,7 @@ vec3 coatLobeRadiance(vec3 R, float alpha, vec3 dRdx, vec3 dRdy) {
         lower = mid;
         if (lower >= top) break;  // the rest of the range is empty: no more reads
         previous = node;
-        radiancePrevious = textureLod(uPrefiltered, envDirection(R), float(k)).rgb;
+        radiancePrevious = textureLod(uPrefiltered, envR, float(k)).rgb;
     }
     sum += radiancePrevious * max(top - lower, 0.0f);
     return sum / span;
