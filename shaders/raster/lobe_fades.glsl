@@ -3,7 +3,8 @@
 // reads the same file (src/raster/renderer.cpp) to compile a read out for a material below its
 // range, where its weight is exactly 0: llvmpipe runs both sides of a branch, and the grazing
 // read cost red_plastic's frame a prefiltered lookup per pixel it then discarded. The same holds
-// for the equirect taps of the sharp lobes (kSharpAlpha) on a material too rough to have any.
+// for the sharp lobes' equirect taps (kSharpAlpha) on a material whose lobes are wider than
+// kSharpAlpha.y at every view but the rim's (kSharpGrazingNoV).
 #ifndef PBR_RASTER_LOBE_FADES_GLSL
 #define PBR_RASTER_LOBE_FADES_GLSL
 
