@@ -25,7 +25,7 @@ namespace pbr::trace {
 
 namespace sobol {
 
-inline uint32_t reverseBits(uint32_t x) {
+constexpr uint32_t reverseBits(uint32_t x) {
     x = __builtin_bswap32(x);
     x = ((x & 0x0F0F0F0Fu) << 4) | ((x >> 4) & 0x0F0F0F0Fu);
     x = ((x & 0x33333333u) << 2) | ((x >> 2) & 0x33333333u);
@@ -54,7 +54,7 @@ inline uint32_t owenScramble(uint32_t x, uint32_t seed) {
 // index bits i over the supersets of j: five butterfly steps instead of a loop over 32 bits.
 // dimension1(i) = reverseBits(dimension1Unreversed(i)) (tests/trace/path_sampler_test.cpp
 // checks it against the direction-number loop).
-inline uint32_t dimension1Unreversed(uint32_t index) {
+constexpr uint32_t dimension1Unreversed(uint32_t index) {
     uint32_t z = index;
     z ^= (z >> 1) & 0x55555555u;
     z ^= (z >> 2) & 0x33333333u;
@@ -65,6 +65,40 @@ inline uint32_t dimension1Unreversed(uint32_t index) {
 }
 inline uint32_t dimension1(uint32_t index) {
     return reverseBits(dimension1Unreversed(index));
+}
+
+// reverseBits(y) and dimension1Unreversed(reverseBits(y)) are both linear over GF(2) in the bits
+// of y (a bit permutation, then XORs of shifted copies), so each is the XOR of the images of y's
+// four bytes: one table per byte position holds both images of every byte value (index in the
+// low half, dimension 1 in the high half), 8 KiB in all. Four reads and three XORs replace the
+// two bit-twiddling chains (~40 x86-64 instructions) of every QMC request's shuffled index and
+// its dimension 1; the same bits (tests/trace/path_sampler_test.cpp).
+inline constexpr std::array<std::array<uint64_t, 256>, 4> kIndexAndDimension1Tables = [] {
+    std::array<std::array<uint64_t, 256>, 4> tables{};
+    for (uint32_t k = 0; k < 4; ++k) {
+        for (uint32_t b = 0; b < 256; ++b) {
+            uint32_t index = reverseBits(b << (8u * k));
+            tables[k][b] = uint64_t(index) | (uint64_t(dimension1Unreversed(index)) << 32);
+        }
+    }
+    return tables;
+}();
+
+struct IndexAndDimension1 {
+    uint32_t index;       // reverseBits(y)
+    uint32_t dimension1;  // dimension1Unreversed(reverseBits(y))
+};
+inline IndexAndDimension1 reversedWithDimension1(uint32_t y) {
+    const uint64_t both =
+        kIndexAndDimension1Tables[0][y & 0xFFu] ^ kIndexAndDimension1Tables[1][(y >> 8) & 0xFFu] ^
+        kIndexAndDimension1Tables[2][(y >> 16) & 0xFFu] ^ kIndexAndDimension1Tables[3][y >> 24];
+    return IndexAndDimension1{uint32_t(both), uint32_t(both >> 32)};
+}
+// reverseBits(y) through the same tables (the low halves).
+inline uint32_t reverseBitsByTable(uint32_t y) {
+    return uint32_t(
+        kIndexAndDimension1Tables[0][y & 0xFFu] ^ kIndexAndDimension1Tables[1][(y >> 8) & 0xFFu] ^
+        kIndexAndDimension1Tables[2][(y >> 16) & 0xFFu] ^ kIndexAndDimension1Tables[3][y >> 24]);
 }
 
 // A cheap 32-bit integer hash (Wellons' lowbias32) for the per-request seeds.
@@ -158,13 +192,13 @@ class PathSampler {
     // samples one after the other).
     PathSampler(PixelSeeds& pixel, uint32_t sampleIndex)
         : seeds_(&pixel),
-          reversedIndex_(sobol::reverseBits(sampleIndex)),
+          reversedIndex_(sobol::reverseBitsByTable(sampleIndex)),
           sampleIndex_(sampleIndex) {}
     // The same sequence with a seed table of its own (tests and one-off callers).
     PathSampler(uint64_t pixelSeed, uint32_t sampleIndex)
         : owned_(std::in_place, pixelSeed),
           seeds_(&*owned_),
-          reversedIndex_(sobol::reverseBits(sampleIndex)),
+          reversedIndex_(sobol::reverseBitsByTable(sampleIndex)),
           sampleIndex_(sampleIndex) {}
     PathSampler(const PathSampler&) = delete;
     PathSampler& operator=(const PathSampler&) = delete;
@@ -177,7 +211,7 @@ class PathSampler {
             return glm::uvec2(a, rng().nextUint());
         }
         glm::uvec2 r = scrambled2D();
-        return glm::uvec2(sobol::reverseBits(r.x), sobol::reverseBits(r.y));
+        return glm::uvec2(sobol::reverseBitsByTable(r.x), sobol::reverseBitsByTable(r.y));
     }
     glm::vec2 next2D() {
         if (request_ >= kQmcRequests) {
@@ -198,7 +232,7 @@ class PathSampler {
             return BitsAndFloat{b.x, sobol::toFloat(b.y)};
         }
         glm::uvec2 r = scrambled2D();
-        return BitsAndFloat{sobol::reverseBits(r.x), sobol::reversedToFloat(r.y)};
+        return BitsAndFloat{sobol::reverseBitsByTable(r.x), sobol::reversedToFloat(r.y)};
     }
     // One dimension: the Owen-scrambled van der Corput sequence at a shuffled index.
     float next1D() {
@@ -207,7 +241,7 @@ class PathSampler {
             return rng().nextFloat();
         }
         glm::uvec3 seeds = nextSeeds();
-        uint32_t index = sobol::reverseBits(sobol::laineKarras(reversedIndex_, seeds.x));
+        uint32_t index = sobol::reverseBitsByTable(sobol::laineKarras(reversedIndex_, seeds.x));
         return sobol::reversedToFloat(sobol::laineKarras(index, seeds.y));
     }
     // Independent numbers (Russian roulette and the deep bounces).
@@ -222,9 +256,10 @@ class PathSampler {
         // The shuffled index owenScramble(sampleIndex, seed); Sobol dimension 0 is
         // reverseBits(index) and dimension 1 reverseBits(dimension1Unreversed(index)), so their
         // Owen scrambles reverseBits(laineKarras(reverseBits(.))) lose two reversals each.
-        uint32_t index = sobol::reverseBits(sobol::laineKarras(reversedIndex_, seeds.x));
-        return glm::uvec2(sobol::laineKarras(index, seeds.y),
-                          sobol::laineKarras(sobol::dimension1Unreversed(index), seeds.z));
+        const sobol::IndexAndDimension1 shuffled =
+            sobol::reversedWithDimension1(sobol::laineKarras(reversedIndex_, seeds.x));
+        return glm::uvec2(sobol::laineKarras(shuffled.index, seeds.y),
+                          sobol::laineKarras(shuffled.dimension1, seeds.z));
     }
     // Callers check request_ < kQmcRequests first.
     glm::uvec3 nextSeeds() { return seeds_->request(request_++); }

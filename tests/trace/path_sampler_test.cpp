@@ -112,5 +112,21 @@ TEST(PathSampler, ReversedBytesAreReverseBits) {
     EXPECT_EQ(sobol::reversedToFloat(1u), 0.5f);
 }
 
+// The byte tables are the two linear maps exactly: every byte value at every position (the
+// tables' own entries) and random words (their XOR combinations).
+TEST(PathSampler, IndexAndDimension1TablesAreTheBitChains) {
+    auto check = [](uint32_t y) {
+        const sobol::IndexAndDimension1 both = sobol::reversedWithDimension1(y);
+        ASSERT_EQ(both.index, sobol::reverseBits(y)) << y;
+        ASSERT_EQ(both.dimension1, sobol::dimension1Unreversed(sobol::reverseBits(y))) << y;
+        ASSERT_EQ(sobol::reverseBitsByTable(y), sobol::reverseBits(y)) << y;
+    };
+    for (uint32_t k = 0; k < 4; ++k)
+        for (uint32_t b = 0; b < 256; ++b) check(b << (8u * k));
+    Pcg32 rng(5);
+    for (int i = 0; i < 100000; ++i) check(rng.nextUint());
+    check(0xFFFFFFFFu);
+}
+
 }  // namespace
 }  // namespace pbr::test
