@@ -138,20 +138,25 @@ struct PathIntegrator {
                 if (ls.pdf > 0.0f) {
                     glm::vec3 wiWorld = environment.toWorld(ls.direction);
                     glm::vec3 wi = frame.toLocal(wiWorld);
-                    // The value and the MIS density together: they share the half vector and
-                    // GGX's D (the density is wasted only on shadowed samples, where the
-                    // occlusion ray costs far more).
-                    const shading::BsdfValue value = shading::evalPdfBsdfVertex(bsdf, vertex, wi);
-                    const glm::vec3 f = value.f;
-                    if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) {
-                        if (!geometry->occluded(spawn(surface, wiWorld), kInfinity)) {
-                            float weight = 1.0f;
-                            if (strategy == Strategy::Mis)
-                                weight = powerHeuristic(ls.pdf, value.pdf);
-                            // The radiance only now: most samples ended above (below the
-                            // horizon or shadowed), and lookupUv is the same either way.
-                            L += beta * f * (std::abs(wi.z) * weight / ls.pdf) *
-                                 environment.map->lookupUv(ls.uv);
+                    // An opaque BSDF is 0 at or below the grazing cosine (evalBsdfVertex), where
+                    // about half of a convex surface's light samples land: skip its value.
+                    if (!opaque() || wi.z > shading::BSDF_COS_EPSILON) {
+                        // The value and the MIS density together: they share the half vector and
+                        // GGX's D (the density is wasted only on shadowed samples, where the
+                        // occlusion ray costs far more).
+                        const shading::BsdfValue value =
+                            shading::evalPdfBsdfVertex(bsdf, vertex, wi);
+                        const glm::vec3 f = value.f;
+                        if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) {
+                            if (!geometry->occluded(spawn(surface, wiWorld), kInfinity)) {
+                                float weight = 1.0f;
+                                if (strategy == Strategy::Mis)
+                                    weight = powerHeuristic(ls.pdf, value.pdf);
+                                // The radiance only now: most samples ended above (below the
+                                // horizon or shadowed), and lookupUv is the same either way.
+                                L += beta * f * (std::abs(wi.z) * weight / ls.pdf) *
+                                     environment.map->lookupUv(ls.uv);
+                            }
                         }
                     }
                 }
