@@ -71,8 +71,9 @@ inline uint32_t dimension1(uint32_t index) {
 // of y (a bit permutation, then XORs of shifted copies), so each is the XOR of the images of y's
 // four bytes: one table per byte position holds both images of every byte value (index in the
 // low half, dimension 1 in the high half), 8 KiB in all. Four reads and three XORs replace the
-// two bit-twiddling chains (~40 x86-64 instructions) of every QMC request's shuffled index and
-// its dimension 1; the same bits (tests/trace/path_sampler_test.cpp).
+// two bit-twiddling chains of every QMC request's shuffled index and its dimension 1 (callgrind:
+// 1658 -> 1598 instructions per canonical sphere path); the same bits
+// (tests/trace/path_sampler_test.cpp).
 inline constexpr std::array<std::array<uint64_t, 256>, 4> kIndexAndDimension1Tables = [] {
     std::array<std::array<uint64_t, 256>, 4> tables{};
     for (uint32_t k = 0; k < 4; ++k) {
@@ -127,8 +128,9 @@ inline constexpr std::array<uint16_t, 4096> kReversed12 = [] {
 }();
 
 // toFloat(reverseBits(x)), bit for bit: only the low 24 bits of x reach the float, reversed as
-// two 12-bit halves by one 8 KiB table (9 x86-64 instructions where reverseBits and toFloat take
-// 22). Every scrambled coordinate that ends as a float goes through here.
+// two 12-bit halves by one 8 KiB table (two reads where three byte-table reads took 30 more
+// instructions per sphere path, callgrind: 1598 -> 1568). Every scrambled coordinate that ends
+// as a float goes through here.
 inline float reversedToFloat(uint32_t x) {
     uint32_t r =
         (uint32_t(kReversed12[x & 0xFFFu]) << 12) | uint32_t(kReversed12[(x >> 12) & 0xFFFu]);

@@ -110,6 +110,9 @@ TEST(PathSampler, ReversedBytesAreReverseBits) {
     }
     EXPECT_EQ(sobol::reversedToFloat(0u), 0.0f);
     EXPECT_EQ(sobol::reversedToFloat(1u), 0.5f);
+    // Only the low 24 bits reach the float: all of them, once each (0.1 s).
+    for (uint32_t x = 0; x < (1u << 24); ++x)
+        if (sobol::reversedToFloat(x) != sobol::toFloat(sobol::reverseBits(x))) FAIL() << x;
 }
 
 // The byte tables are the two linear maps exactly: every byte value at every position (the
