@@ -110,6 +110,25 @@ TEST(PathSampler, ReversedBytesAreReverseBits) {
     }
     EXPECT_EQ(sobol::reversedToFloat(0u), 0.0f);
     EXPECT_EQ(sobol::reversedToFloat(1u), 0.5f);
+    // Only the low 24 bits reach the float: all of them, once each (0.1 s).
+    for (uint32_t x = 0; x < (1u << 24); ++x)
+        if (sobol::reversedToFloat(x) != sobol::toFloat(sobol::reverseBits(x))) FAIL() << x;
+}
+
+// The byte tables are the two linear maps exactly: every byte value at every position (the
+// tables' own entries) and random words (their XOR combinations).
+TEST(PathSampler, IndexAndDimension1TablesAreTheBitChains) {
+    auto check = [](uint32_t y) {
+        const sobol::IndexAndDimension1 both = sobol::reversedWithDimension1(y);
+        ASSERT_EQ(both.index, sobol::reverseBits(y)) << y;
+        ASSERT_EQ(both.dimension1, sobol::dimension1Unreversed(sobol::reverseBits(y))) << y;
+        ASSERT_EQ(sobol::reverseBitsByTable(y), sobol::reverseBits(y)) << y;
+    };
+    for (uint32_t k = 0; k < 4; ++k)
+        for (uint32_t b = 0; b < 256; ++b) check(b << (8u * k));
+    Pcg32 rng(5);
+    for (int i = 0; i < 100000; ++i) check(rng.nextUint());
+    check(0xFFFFFFFFu);
 }
 
 }  // namespace
