@@ -7,11 +7,11 @@
 uniform sampler2D uEquirect;
 uniform samplerCube uPrefiltered;
 uniform float uBlurLod;
-uniform float uEnvRotation;
 uniform vec3 uColor;
-uniform mat4 uInverseViewProjection;
-uniform vec2 uViewport;
-uniform vec3 uEye;
+// The camera rays in the map's frame: raster::windowRays turned by rotateY(-rotation) on the CPU
+// (rotateY is linear), so the fragment's direction is the tracer's escaping primary ray looked
+// up in the map, without a per-fragment rotation or inverse projection.
+#include "window_ray.glsl"
 
 layout(location = 0) out vec4 fragColor;
 
@@ -26,9 +26,7 @@ void main() {
 #if BACKGROUND_MODE == 2
     fragColor = vec4(uColor, 0.0f);
 #else
-    vec2 ndc = 2.0f * gl_FragCoord.xy / uViewport - 1.0f;
-    vec4 farPoint = uInverseViewProjection * vec4(ndc, 1.0f, 1.0f);
-    vec3 d = rotateY(normalize(farPoint.xyz / farPoint.w - uEye), -uEnvRotation);
+    vec3 d = cameraRay(gl_FragCoord.xy);
 #if BACKGROUND_MODE == 0
     vec3 color = textureLod(uEquirect, equirectUvFromDirection(d), 0.0f).rgb;
 #else

@@ -9,13 +9,8 @@
 // the background behind the coverage.
 #include "surface_shading.glsl"
 #include "../shared/sphere.glsl"
+#include "window_ray.glsl"
 
-// The camera ray through GL window position (x, y) (pixel centres at +0.5, row 0 at the bottom)
-// is normalize(uRayBase + x uRayDx + y uRayDy): primaryRayDirection (src/core/camera.h) with the
-// film's rows counted from the bottom.
-uniform vec3 uRayBase;
-uniform vec3 uRayDx;
-uniform vec3 uRayDy;
 // The multisampled target's samples (glGetMultisamplefv positions in [0, 1)^2 of the pixel; one
 // sample at the centre without MSAA). At most 32 (SamplePattern in src/raster/renderer.h).
 const int kMaxSamples = 32;
@@ -23,25 +18,30 @@ uniform int uSampleCount;
 uniform vec2 uSamplePositions[kMaxSamples];
 // The discriminant below which no sample of a 2x2 quad can hit (sphere_impostor.cpp: the
 // distance of the quad centre's ray from the sphere's centre exceeds 1 by more than any ray of
-// the quad can differ from it).
+// the quad can differ from it), and above which every sample hits (falls short of 1 by more).
 uniform float uQuadMissDiscriminant;
-
-vec3 cameraRay(vec2 window) { return normalize(uRayBase + window.x * uRayDx + window.y * uRayDy); }
+uniform float uQuadHitDiscriminant;
 
 void main() {
     // The cheap test first, the same for the four fragments of a 2x2 quad (so the derivatives
     // in shadeIbl stay defined): a quad whose rays all miss is discarded before any shading, and
     // llvmpipe skips a block once every lane is discarded.
     vec2 quadCentre = floor(0.5f * gl_FragCoord.xy) * 2.0f + 1.0f;
-    if (sphereDiscriminant(uEye, cameraRay(quadCentre)) < uQuadMissDiscriminant) discard;
+    vec3 quadRay = cameraRay(quadCentre);
+    float quadDiscriminant = sphereDiscriminant(uEye, quadRay);
+    if (quadDiscriminant < uQuadMissDiscriminant) discard;
 
     // Coverage: each sample's ray hits, or not, as the tracer's primary ray through it would
-    // (sphereHit: sphereIntersect's test without its root and division, 2.5% of the frame's CPU
-    // time at 720p).
+    // (sphereHit: sphereIntersect's test without its root and division). A quad well inside the
+    // silhouette is covered whole without the test: its lanes run the loop 0 times, and llvmpipe
+    // leaves a loop once all lanes have (the loop was ~13% of the frame's CPU time outside the
+    // shading at 720p).
+    bool quadCovered = quadDiscriminant > uQuadHitDiscriminant && dot(uEye, quadRay) < 0.0f;
+    int tested = quadCovered ? 0 : uSampleCount;
     vec2 pixel = floor(gl_FragCoord.xy);
-    int covered = 0;
+    int covered = quadCovered ? uSampleCount : 0;
     vec2 coveredSum = vec2(0.0f);
-    for (int i = 0; i < uSampleCount; ++i) {
+    for (int i = 0; i < tested; ++i) {
         vec2 position = pixel + uSamplePositions[i];
         if (sphereHit(uEye, cameraRay(position))) {
             covered += 1;

@@ -353,11 +353,14 @@ void Renderer::drawBackground(const Scene& scene, const CameraFrame& frame,
     background.use();
     background.set("uBlurLod", std::sqrt(kBlurRoughness) *
                                    static_cast<float>(environment_.prefilterLevels - 1));
-    background.set("uEnvRotation", glm::radians(scene.environmentRotationDeg));
     background.set("uColor", scene.view.background.color);
-    background.set("uInverseViewProjection", glm::inverse(viewProjection));
-    background.set("uViewport", glm::vec2(static_cast<float>(width), static_cast<float>(height)));
-    background.set("uEye", frame.eye);
+    // The map is looked up at rotateY(d, -rotation) (equirect.glsl); rotateY is linear, so it
+    // turns the affine rays' three vectors once here instead of every fragment's direction.
+    const float toMap = -glm::radians(scene.environmentRotationDeg);
+    const WindowRays rays = windowRays(frame, width, height);
+    background.set("uRayBase", shading::rotateY(rays.base, toMap));
+    background.set("uRayDx", shading::rotateY(rays.dx, toMap));
+    background.set("uRayDy", shading::rotateY(rays.dy, toMap));
     glBindTextureUnit(kPrefiltered, environment_.prefiltered.id());
     glBindTextureUnit(kEquirect, environment_.equirect.id());
     // Behind the sphere only where its coverage is not whole: the pixels it covers entirely
@@ -405,6 +408,7 @@ void Renderer::drawSphere(const gl::Program& shading, const SamplePattern& patte
     shading.set("uRayDx", impostor.rayDx);
     shading.set("uRayDy", impostor.rayDy);
     shading.set("uQuadMissDiscriminant", impostor.quadMissDiscriminant);
+    shading.set("uQuadHitDiscriminant", impostor.quadHitDiscriminant);
     shading.set("uSampleCount", pattern.count);
     glUniform2fv(shading.location("uSamplePositions"), pattern.count, &pattern.positions[0].x);
     glDisable(GL_CULL_FACE);

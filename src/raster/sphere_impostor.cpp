@@ -90,16 +90,25 @@ glm::vec2 windowToNdc(glm::vec2 p, float w, float h) {
 
 }  // namespace
 
+WindowRays windowRays(const CameraFrame& frame, int width, int height) {
+    // primaryRayDirection (camera.h) with py = h - y: ndcX = 2 x / w - 1, ndcY = 2 y / h - 1.
+    const glm::vec3 right = frame.tanHalfFovY * frame.aspect * frame.right;
+    const glm::vec3 up = frame.tanHalfFovY * frame.up;
+    WindowRays rays;
+    rays.base = frame.forward - right - up;
+    rays.dx = (2.0f / static_cast<float>(width)) * right;
+    rays.dy = (2.0f / static_cast<float>(height)) * up;
+    return rays;
+}
+
 SphereImpostor sphereImpostor(const CameraFrame& frame, const glm::mat4& viewProjection, int width,
                               int height) {
     SphereImpostor s;
     const float w = static_cast<float>(width), h = static_cast<float>(height);
-    // primaryRayDirection (camera.cpp) with py = h - y: ndcX = 2 x / w - 1, ndcY = 2 y / h - 1.
-    const glm::vec3 right = frame.tanHalfFovY * frame.aspect * frame.right;
-    const glm::vec3 up = frame.tanHalfFovY * frame.up;
-    s.rayBase = frame.forward - right - up;
-    s.rayDx = (2.0f / w) * right;
-    s.rayDy = (2.0f / h) * up;
+    const WindowRays rays = windowRays(frame, width, height);
+    s.rayBase = rays.base;
+    s.rayDx = rays.dx;
+    s.rayDy = rays.dy;
 
     // Every sample of a 2x2 quad lies within sqrt(2) pixels of its centre, where the unnormalised
     // ray moves by at most sqrt(2) max(|rayDx|, |rayDy|); as its length is >= 1 (forward + an
@@ -122,6 +131,14 @@ SphereImpostor sphereImpostor(const CameraFrame& frame, const glm::mat4& viewPro
                                                    1.0f / std::cos(shading::PI / kSides), 0.5f,
                                                    polygon, centre) ||
                          !offsetConvexPolygon(polygon, kSides, centre, kEdgePixels, hull);
+    // Inside: each sample's line passes within 1 - margin - 1e-4 of the centre, so its
+    // discriminant is >= 2e-4, far above its float rounding (~1e-6 at |eye| = 4, the bound the
+    // coverage test takes for GLSL against C++), and heads toward the centre as the quad's
+    // centre ray does (|b| >= sqrt(|eye|^2 - 1) > 0.3 along every hitting ray between them): every
+    // sample hits, as sphereHit would find. The whole-viewport hull (an eye within 1.05 of the
+    // centre, or the sphere behind it) keeps the per-sample test.
+    const float inner = 1.0f - margin - 1e-4f;
+    s.quadHitDiscriminant = s.fullViewport || !(inner > 0.0f) ? 2.0f : 1.0f - inner * inner;
     s.hullCornerCount = kSides;
     if (s.fullViewport) {
         s.hullCornerCount = 4;

@@ -9,6 +9,15 @@
 
 namespace pbr::raster {
 
+// The camera ray through GL window position (x, y) (pixel centres at +0.5, row 0 at the bottom)
+// is normalize(base + x dx + y dy): the camera's primaryRayDirection with py = height - y, an
+// affine function of the window position (so a fragment forms it with three multiply-adds
+// instead of an inverse view-projection product, a divide and a subtraction).
+struct WindowRays {
+    glm::vec3 base, dx, dy;
+};
+WindowRays windowRays(const CameraFrame& frame, int width, int height);
+
 struct SphereImpostor {
     // Clip-space corners of the hull, in order round it (a triangle fan): an octagon in the
     // plane of the silhouette circle, circumscribing it, projected and grown by 1.5 pixels (a
@@ -24,8 +33,11 @@ struct SphereImpostor {
     bool fullViewport;
     // The ray through GL window position (x, y) is normalize(rayBase + x rayDx + y rayDy).
     glm::vec3 rayBase, rayDx, rayDy;
-    // sphereDiscriminant of a 2x2 quad's centre ray below which none of its samples can hit.
+    // sphereDiscriminant of a 2x2 quad's centre ray below which none of its samples can hit,
+    // and above which (the ray heading toward the sphere's centre) every one of them hits; the
+    // latter is 2 (no ray) with the whole-viewport hull.
     float quadMissDiscriminant;
+    float quadHitDiscriminant;
 };
 
 // For the unit sphere at the origin seen by `frame` through `viewProjection` (the depth pass's
