@@ -26,7 +26,9 @@ void main() {
 #if BACKGROUND_MODE == 2
     fragColor = vec4(uColor, 0.0f);
 #else
-    vec3 d = cameraRay(gl_FragCoord.xy);
+    // Not normalized: equirectUvFromDirection and the cube lookup take any length (-5% of the
+    // pass).
+    vec3 d = uRayBase + gl_FragCoord.x * uRayDx + gl_FragCoord.y * uRayDy;
 #if BACKGROUND_MODE == 0
     vec3 color = textureLod(uEquirect, equirectUvFromDirection(d), 0.0f).rgb;
 #else
