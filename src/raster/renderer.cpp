@@ -23,6 +23,7 @@ using glm::vec2;
 
 struct Renderer::Target {
     int width = 0, height = 0, samples = 0;
+    bool sphere = false;            // the multisampled target is 1x1 and has no depth
     gl::Renderbuffer color, depth;  // multisampled
     gl::Framebuffer msaa;
     gl::Texture resolved;  // RGBA32F
@@ -428,25 +429,32 @@ Image Renderer::render(const Scene& scene, const RenderSettings& settings) {
     const int samples =
         std::clamp(settings.msaaSamples, 1, std::clamp(maxSamples, 1, SamplePattern::kMaxSamples));
     if (!target_ || target_->width != width || target_->height != height ||
-        target_->samples != samples) {
+        target_->samples != samples || target_->sphere != sphere_) {
         target_ = std::make_unique<Target>();
         target_->width = width;
         target_->height = height;
         target_->samples = samples;
+        target_->sphere = sphere_;
         // One sample is storage of 0 samples: Mesa rounds a count of 1 up to the next one it
         // supports (4 on llvmpipe), as the GUI's display pass also avoids.
         const int storageSamples = samples > 1 ? samples : 0;
+        // The sphere impostor reads only the multisampled target's sample pattern: one pixel
+        // holds it. llvmpipe fills a renderbuffer's storage when it is allocated (the full-size
+        // target was 20 MB at 512x512, 295 MB with its depth at 2560x1440, paid in page faults).
+        const int msWidth = sphere_ ? 1 : width, msHeight = sphere_ ? 1 : height;
         target_->color = gl::createRenderbuffer();
         glNamedRenderbufferStorageMultisample(target_->color.id(), storageSamples, GL_RGBA32F,
-                                              width, height);
-        target_->depth = gl::createRenderbuffer();
-        glNamedRenderbufferStorageMultisample(target_->depth.id(), storageSamples,
-                                              GL_DEPTH_COMPONENT24, width, height);
+                                              msWidth, msHeight);
         target_->msaa = gl::createFramebuffer();
         glNamedFramebufferRenderbuffer(target_->msaa.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                        target_->color.id());
-        glNamedFramebufferRenderbuffer(target_->msaa.id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                                       target_->depth.id());
+        if (!sphere_) {
+            target_->depth = gl::createRenderbuffer();
+            glNamedRenderbufferStorageMultisample(target_->depth.id(), storageSamples,
+                                                  GL_DEPTH_COMPONENT24, width, height);
+            glNamedFramebufferRenderbuffer(target_->msaa.id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                           target_->depth.id());
+        }
         target_->resolved = gl::createTexture(GL_TEXTURE_2D);
         glTextureStorage2D(target_->resolved.id(), 1, GL_RGBA32F, width, height);
         target_->resolve = gl::createFramebuffer();

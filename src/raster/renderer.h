@@ -39,10 +39,10 @@ struct RenderSettings {
     bool iblCache = true;
 };
 
-// The framebuffers of one draw(), both at least width x height. `multisampled` (any sample
-// count, one included) holds a mesh and needs a depth attachment; the sphere impostor only reads
-// its sample positions and writes `resolved`, which has one sample per pixel and a float colour
-// attachment.
+// The framebuffers of one draw(). `resolved` (at least width x height) has one sample per pixel
+// and a float colour attachment. `multisampled` (any sample count, one included) holds a mesh
+// (then at least width x height, with a depth attachment); the sphere impostor only reads its
+// sample positions (any size) and writes `resolved`.
 struct FrameTargets {
     GLuint multisampled = 0;
     GLuint resolved = 0;
