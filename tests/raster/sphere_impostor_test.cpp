@@ -335,6 +335,70 @@ TEST(SphereImpostor, BackgroundHoleAndHullFitTheSilhouette) {
     }
 }
 
+// sphere.frag's per-quad tests against every point of the quad's four pixels (a 9x9 grid over
+// the quad, 0.25 px apart, corners included, standing for any sample pattern): a quad whose centre
+// ray's discriminant is above quadHitDiscriminant (heading toward the centre) has every point hit,
+// below quadMissDiscriminant none; the whole-viewport hull (an eye inside the sphere) keeps the
+// per-sample test. The margins are 1e-4 of the radius, two orders above the float rounding of
+// the tests (~1e-6): no point may disagree. Measured at the default 1280x720 view: 84368 of the
+// 84520 quads whose points all hit skip the per-sample loop.
+TEST(SphereImpostor, QuadTestsAgreeWithEverySampleOfTheQuad) {
+    struct View {
+        int w, h;
+        float distance, azimuth, elevation;
+        glm::vec3 target;
+    };
+    const View views[] = {{1280, 720, 4.2f, 0.0f, 0.0f, glm::vec3(0.0f)},
+                          {96, 64, 3.1f, 40.0f, -25.0f, glm::vec3(0.2f, -0.1f, 0.3f)},
+                          {128, 96, 4.2f, 0.0f, 0.0f, glm::vec3(1.6f, 0.0f, 0.0f)},
+                          {64, 64, 1.3f, 10.0f, 70.0f, glm::vec3(0.0f)},
+                          {64, 64, 60.0f, 0.0f, 0.0f, glm::vec3(0.0f)},
+                          {64, 64, 0.5f, 0.0f, 0.0f, glm::vec3(0.0f)}};
+    for (const View& v : views) {
+        OrbitCamera camera;
+        camera.distance = v.distance;
+        camera.azimuthDeg = v.azimuth;
+        camera.elevationDeg = v.elevation;
+        camera.target = v.target;
+        const CameraFrame frame = cameraFrame(camera, v.w, v.h);
+        const DepthRange depth = depthRange(frame, glm::vec3(0.0f), 1.0f);
+        const glm::mat4 viewProjection =
+            projectionMatrix(frame, depth.zNear, depth.zFar) * viewMatrix(frame);
+        const raster::SphereImpostor s = raster::sphereImpostor(frame, viewProjection, v.w, v.h);
+        if (s.fullViewport) {
+            EXPECT_GT(s.quadHitDiscriminant, 1.0f) << "distance " << v.distance;
+        }
+        int whole = 0, skipped = 0, badHit = 0, badMiss = 0;
+        for (int y = 0; y + 1 < v.h; y += 2)
+            for (int x = 0; x + 1 < v.w; x += 2) {
+                const glm::vec2 corner(static_cast<float>(x), static_cast<float>(y));
+                const glm::vec3 centreRay = windowRay(s, corner + 1.0f);
+                const float discriminant = shading::sphereDiscriminant(frame.eye, centreRay);
+                const bool covered =
+                    discriminant > s.quadHitDiscriminant && glm::dot(frame.eye, centreRay) < 0.0f;
+                const bool missed = discriminant < s.quadMissDiscriminant;
+                int hits = 0;
+                for (int j = 0; j <= 8; ++j)
+                    for (int i = 0; i <= 8; ++i)
+                        hits += shading::sphereHit(frame.eye,
+                                                   windowRay(s, corner + 0.25f * glm::vec2(i, j)))
+                                    ? 1
+                                    : 0;
+                whole += hits == 81 ? 1 : 0;
+                skipped += covered ? 1 : 0;
+                badHit += covered && hits < 81 ? 1 : 0;
+                badMiss += missed && hits > 0 ? 1 : 0;
+            }
+        std::printf("%dx%d at distance %.1f: %d of %d whole quads skip the per-sample test\n", v.w,
+                    v.h, static_cast<double>(v.distance), skipped, whole);
+        EXPECT_EQ(badHit, 0) << v.w << "x" << v.h << " distance " << v.distance;
+        EXPECT_EQ(badMiss, 0) << v.w << "x" << v.h << " distance " << v.distance;
+        if (v.distance == 4.2f && v.target == glm::vec3(0.0f)) {
+            EXPECT_GT(skipped, 0.9 * whole);
+        }
+    }
+}
+
 // The depth planes hold the whole bounding sphere, measured along the view direction: with the
 // target off the sphere's centre its nearest point is nearer than |centre - eye| - radius (the
 // earlier planes put the near plane at 4.15 here, cutting a closed mesh whose back faces were
