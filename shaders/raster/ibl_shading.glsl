@@ -333,6 +333,80 @@ vec3 footprintLobeRadiance(vec3 d, float alpha, vec3 ddx, vec3 ddy) {
     return mix(sharp, wide, t);
 }
 
+#ifdef PBR_ANISOTROPIC
+// The anisotropic GGX lobe (PBR_ANISOTROPIC: the renderer's variant for alphaX != alphaY) read as
+// its own distribution of reflected directions: visible normals (Heitz 2018, shared warp.glsl)
+// reflected about the view, at kAnisoLobeTaps points of the VNDF's unit disk on the line through
+// its centre along the stretched T axis (the lobe's long axis), each at the centre of a strip of
+// equal disk area, |p| = kAnisoStrip (the strips' area fractions (i + 0.5) / n), so the taps are
+// equally weighted and follow the lobe's heavy GGX tail. Each tap reads a round lobe of the
+// solid angle its share covers (Colbert & Krivanek 2007, GPU Gems 3 ch. 20, filtered importance
+// sampling): 4 pi alpha^2 = kAnisoTapScale^2 / (n pdf(L)), pdf(L) = G1(V) D(m) / (4 NoV), plus the
+// pixel's footprint as footprintLobeRadiance. The elliptical read of reflectedLobeRadiance (taps
+// evenly spread over the major axis of the small-slope covariance) made the key light of studio
+// a round spot where the tracer draws a streak along T: brushed_steel relMAE studio/outdoor
+// 0.3883/0.0821. Measured (studio/outdoor, furnace unchanged at 0.0057; taps n / scale): 4 / 1.2
+// 0.399/0.083, 6 / 1 0.278/0.061, 8 / 0.9 0.246/0.057, 8 / 1 0.241/0.055, 8 / 1.1 0.242/0.056,
+// 8 / 1.4 0.280/0.069, 12 / 1.2 0.208/0.053, 16 / 1.4 0.202/0.054; 16 taps on a 16 x 2 grid
+// 0.197/0.042, 256 on 8 x 32 (radius x azimuth) 0.135/0.039, a 2 x 8 polar grid 0.380/0.093.
+// Weighting each tap by G2 / G1 (the VNDF estimator's weight) measured 0.243/0.058: the split
+// sum's DFG already holds the masking. kAnisoProjectedWeight re-measured with this read: 0.15
+// 0.242/0.057 (furnace 0.0072), 0.5 0.241/0.054 (0.0087). Cost (1280x720 `bench raster` frame
+// with the brushed_steel alphas forced into the default sphere's shaders, CPU ms, against the
+// unchanged red_plastic frame in the same process): the elliptical read 93 / 82, 8 taps 109 / 82,
+// 12 taps 142 / 87.
+const int kAnisoLobeTaps = 8;
+const float kAnisoTapScale = 1.0f;
+const float kAnisoStrip[4] = float[4](0.09833f, 0.29904f, 0.51458f, 0.77339f);
+// Tap i's reflected direction (world) and round-lobe alpha; alpha 0 where it falls below the
+// horizon.
+vec4 anisotropicTap(GgxVndfFrame frame, vec2 along, int i, vec3 wo, vec3 N, vec3 T, vec3 B,
+                    float alphaX, float alphaY, float alphaScale2, float pixel2) {
+    const int halfTaps = kAnisoLobeTaps / 2;
+    float a = i < halfTaps ? -kAnisoStrip[i] : kAnisoStrip[i - halfTaps];
+    vec3 m = ggxVndfNormalFromDisk(frame, a * along.x, a * along.y, alphaX, alphaY);
+    vec3 l = reflect(-wo, m);
+    if (l.z <= 0.0f) return vec4(0.0f);
+    float alpha = sqrt(alphaScale2 / max(D_GGX_Aniso(m, alphaX, alphaY), 1e-6f) + pixel2);
+    return vec4(l.x * T + l.y * B + l.z * N, alpha);
+}
+vec3 anisotropicLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float alphaX, float alphaY, vec3 dRdx,
+                             vec3 dRdy) {
+    vec3 wo = vec3(dot(V, T), dot(V, B), max(dot(V, N), 1e-4f));
+    GgxVndfFrame frame = makeGgxVndfFrame(wo, alphaX, alphaY);
+    vec2 along = normalize(vec2(frame.t1.x, frame.t2.x));  // the local x axis in the disk
+    float g1 = G1_SmithGGX(wo, alphaX, alphaY);
+    // alpha^2 = alphaScale2 / D(m): 1 / (4 pi n pdf(L)) with pdf(L) = G1 D / (4 wo.z).
+    float alphaScale2 = kAnisoTapScale * kAnisoTapScale * wo.z / (float(kAnisoLobeTaps) * g1 * PI);
+    float pixel2 = kPixelFootprint * (dot(dRdx, dRdx) + dot(dRdy, dRdy)) / 48.0f;
+    // D <= 1 / (pi alphaX alphaY) and G1 <= 1 bound every tap's alpha from below: when that bound
+    // is above kSharpAlpha.y no tap reads the source equirect, and its loop is skipped (a branch
+    // inside the one loop cost llvmpipe 40% of the frame: it runs both sides).
+    bool sharp = alphaScale2 * PI * alphaX * alphaY + pixel2 < kSharpAlpha.y * kSharpAlpha.y;
+    vec3 wide = vec3(0.0f), fine = vec3(0.0f);
+    float taps = 0.0f;
+    for (int i = 0; i < kAnisoLobeTaps; ++i) {
+        vec4 tap =
+            anisotropicTap(frame, along, i, wo, N, T, B, alphaX, alphaY, alphaScale2, pixel2);
+        if (tap.w <= 0.0f) continue;
+        float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, tap.w);
+        wide +=
+            t * textureLod(uPrefiltered, envDirection(tap.xyz), prefilteredLod(sqrt(tap.w))).rgb;
+        taps += 1.0f;
+    }
+    if (sharp) {
+        for (int i = 0; i < kAnisoLobeTaps; ++i) {
+            vec4 tap =
+                anisotropicTap(frame, along, i, wo, N, T, B, alphaX, alphaY, alphaScale2, pixel2);
+            if (tap.w <= 0.0f) continue;
+            float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, tap.w);
+            fine += (1.0f - t) * equirectFootprintRadiance(tap.xyz, kFootprintScale * tap.w);
+        }
+    }
+    return (wide + fine) / max(taps, 1.0f);
+}
+#endif
+
 // The clearcoat's GTR1 lobe (Burley 2012 eq. 4, D ~ 1 / (alpha^2 cos^2 + sin^2)) as GGX lobes:
 // with t = tan(theta_h), 1 / (alpha^2 + t^2) = integral over a > alpha of 2 a / (a^2 + t^2)^2,
 // so D_GTR1 = 2 pi c cos^2(theta_h) * integral D_GGX(a) da / a: GGX lobes spread uniformly in
@@ -508,8 +582,13 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // GGX specular [1] and its multiple-scattering lobe [2].
     vec3 dRdx = dFdx(R), dRdy = dFdy(R);
     // The GGX lobe's radiance, also the transmissive dielectric's reflection (same alphas).
+#ifdef PBR_ANISOTROPIC
+    // The visible normals' own lean and horizon: no specularLean, no horizonShiftedAxis.
+    vec3 lobe = anisotropicLobeRadiance(N, T, B, V, p.alphaX, p.alphaY, dRdx, dRdy);
+#else
     float lean = specularLean(sqrt(p.alphaX * p.alphaY), p.perceptualRoughness);
     vec3 lobe = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy, lean);
+#endif
     // Schlick's grazing part B lies beyond R toward the far horizon on rough lobes.
     // PBR_NO_GRAZING_LOBE, PBR_NO_ROUGH_LOBE: the renderer's variants for a roughness at or
     // below the fade's start (lobe_fades.glsl), where the weight is 0.

@@ -41,20 +41,35 @@ FN float pdfGgxNdfNormal(vec3 m, float alphaX, float alphaY) {
 }
 
 // Visible-normal sampling, Heitz 2018, "Sampling the GGX Distribution of Visible Normals",
-// listing 1. Requires wo.z > 0; draws m with density D_wo(m) = G1(wo) max(0, wo.m) D(m) / wo.z.
+// listing 1, split in two: the view's frame in the stretched space (vh and the disk's axes t1,
+// t2), and the normal for a point (p1, p2) of the unit disk in that frame. Uniform points on the
+// disk give m with density D_wo(m); the rasterizer's anisotropic lobe (ibl_shading.glsl) places
+// its own points along a line of the disk, one frame per fragment.
+struct GgxVndfFrame {
+    vec3 vh;
+    vec3 t1;
+    vec3 t2;
+};
+FN GgxVndfFrame makeGgxVndfFrame(vec3 wo, float alphaX, float alphaY) {
+    GgxVndfFrame f;
+    f.vh = normalize(vec3(alphaX * wo.x, alphaY * wo.y, wo.z));
+    float lensq = f.vh.x * f.vh.x + f.vh.y * f.vh.y;
+    f.t1 = lensq > 0.0f ? vec3(-f.vh.y, f.vh.x, 0.0f) / sqrt(lensq) : vec3(1.0f, 0.0f, 0.0f);
+    f.t2 = cross(f.vh, f.t1);
+    return f;
+}
+FN vec3 ggxVndfNormalFromDisk(GgxVndfFrame f, float p1, float p2, float alphaX, float alphaY) {
+    float s = 0.5f * (1.0f + f.vh.z);
+    float q2 = (1.0f - s) * safeSqrt(1.0f - p1 * p1) + s * p2;
+    vec3 nh = p1 * f.t1 + q2 * f.t2 + safeSqrt(1.0f - p1 * p1 - q2 * q2) * f.vh;
+    return normalize(vec3(alphaX * nh.x, alphaY * nh.y, max(nh.z, 0.0f)));
+}
+// Requires wo.z > 0; draws m with density D_wo(m) = G1(wo) max(0, wo.m) D(m) / wo.z.
 FN vec3 sampleGgxVndf(vec3 wo, vec2 u, float alphaX, float alphaY) {
-    vec3 vh = normalize(vec3(alphaX * wo.x, alphaY * wo.y, wo.z));
-    float lensq = vh.x * vh.x + vh.y * vh.y;
-    vec3 t1 = lensq > 0.0f ? vec3(-vh.y, vh.x, 0.0f) / sqrt(lensq) : vec3(1.0f, 0.0f, 0.0f);
-    vec3 t2 = cross(vh, t1);
     float r = sqrt(u.x);
     float phi = TWO_PI * u.y;
-    float p1 = r * cos(phi);
-    float p2 = r * sin(phi);
-    float s = 0.5f * (1.0f + vh.z);
-    p2 = (1.0f - s) * safeSqrt(1.0f - p1 * p1) + s * p2;
-    vec3 nh = p1 * t1 + p2 * t2 + safeSqrt(1.0f - p1 * p1 - p2 * p2) * vh;
-    return normalize(vec3(alphaX * nh.x, alphaY * nh.y, max(nh.z, 0.0f)));
+    return ggxVndfNormalFromDisk(makeGgxVndfFrame(wo, alphaX, alphaY), r * cos(phi), r * sin(phi),
+                                 alphaX, alphaY);
 }
 
 // Density of m (upper hemisphere) under sampleGgxVndf for wo on either side of the surface:

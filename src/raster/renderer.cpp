@@ -158,6 +158,8 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p, bool s
     if (!lambert && p.sheenColor == glm::vec3(0.0f)) defines.push_back("PBR_NO_SHEEN");
     if (!lambert && p.subsurface == 0.0f) defines.push_back("PBR_NO_SUBSURFACE");
     if (!lambert && !p.energyCompensation) defines.push_back("PBR_NO_ENERGY_COMPENSATION");
+    // The elliptical GGX lobe's own taps (ibl_shading.glsl): isotropic lobes keep the old read.
+    if (!lambert && p.alphaX != p.alphaY) defines.push_back("PBR_ANISOTROPIC");
     // Rough-lobe reads whose fade (smoothstep) has not started at this roughness.
     if (!lambert && p.perceptualRoughness <= fades::kGrazingFade.x)
         defines.push_back("PBR_NO_GRAZING_LOBE");
