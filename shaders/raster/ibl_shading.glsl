@@ -357,6 +357,20 @@ vec3 footprintLobeRadiance(vec3 d, float alpha, vec3 ddx, vec3 ddy) {
 // 12 taps 142 / 87.
 const int kAnisoLobeTaps = 8;
 const float kAnisoTapScale = 1.0f;
+// The line of taps is the lobe's shape only where it is long: a round lobe (copper) read on one
+// line measured 0.198 -> 0.319 studio. The read mixes the elliptical one and this one by the
+// elongation e = 1 - alphaY / alphaX, smoothstep(kAnisoLineFade, e) of this one, so that e -> 0
+// gives the isotropic read. brushed_steel studio relMAE at anisotropic 0.05/0.2/0.4/0.6/0.8
+// (e 0.045/0.18/0.36/0.54/0.72; 0.05-0.6 against 1024-spp traces of the variant, 0.8 the
+// committed reference), and outdoor at 0.8: elliptical read alone 0.191/0.209/0.250/0.312/0.388,
+// 0.082; the line alone 0.336/0.302/0.266/0.238/0.241, 0.055; fade 0.3-0.6 0.191/0.209/0.236/
+// 0.228/0.241; 0.1-0.7 0.191/0.204/0.216/0.224/0.241; 0-0.6 0.190/0.199/0.219/0.235/0.241;
+// 0-0.7 0.190/0.199/0.215/0.226/0.241, 0.055; 0-0.8 0.191/0.200/0.215/0.223/0.238, 0.054; 0-0.9
+// 0.191/0.201/0.218/0.223/0.233, 0.051; 0-1 0.191/0.202/0.221/0.228/0.231, 0.049. Inside the
+// fade both reads run: 0-1 put brushed_steel (line 0.81) at 178-180 ms of CPU in the frame
+// measured below, against 109 for the line alone, for -0.010/-0.007; 0-0.7 keeps it at the
+// line alone.
+const vec2 kAnisoLineFade = vec2(0.0f, 0.7f);
 const float kAnisoStrip[4] = float[4](0.09833f, 0.29904f, 0.51458f, 0.77339f);
 // Tap i's reflected direction (world) and round-lobe alpha; alpha 0 where it falls below the
 // horizon.
@@ -583,8 +597,16 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     vec3 dRdx = dFdx(R), dRdy = dFdy(R);
     // The GGX lobe's radiance, also the transmissive dielectric's reflection (same alphas).
 #ifdef PBR_ANISOTROPIC
-    // The visible normals' own lean and horizon: no specularLean, no horizonShiftedAxis.
-    vec3 lobe = anisotropicLobeRadiance(N, T, B, V, p.alphaX, p.alphaY, dRdx, dRdy);
+    float lineWeight = smoothstep(kAnisoLineFade.x, kAnisoLineFade.y,
+                                  1.0f - min(p.alphaX, p.alphaY) / max(p.alphaX, p.alphaY));
+    vec3 lobe = vec3(0.0f);
+    if (lineWeight < 1.0f) {
+        float lean = specularLean(sqrt(p.alphaX * p.alphaY), p.perceptualRoughness);
+        lobe = (1.0f - lineWeight) *
+               reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy, lean);
+    }
+    if (lineWeight > 0.0f)
+        lobe += lineWeight * anisotropicLobeRadiance(N, T, B, V, p.alphaX, p.alphaY, dRdx, dRdy);
 #else
     float lean = specularLean(sqrt(p.alphaX * p.alphaY), p.perceptualRoughness);
     vec3 lobe = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy, lean);
