@@ -151,6 +151,7 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p, bool s
     // batch, and the unused transmission, clearcoat, sheen and subsurface code was a third of
     // the shading. A roughness slider crosses a fade's start at most twice (a compile each).
     const bool lambert = p.model == shading::MATERIAL_MODEL_LAMBERT;
+    const bool isotropic = p.alphaX == p.alphaY;
     std::vector<std::string> defines;
     if (lambert) defines.push_back("PBR_LAMBERT");
     if (!lambert && p.transmissionWeight == 0.0f) defines.push_back("PBR_NO_TRANSMISSION");
@@ -160,7 +161,7 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p, bool s
     if (!lambert && p.subsurface == 0.0f) defines.push_back("PBR_NO_SUBSURFACE");
     if (!lambert && !p.energyCompensation) defines.push_back("PBR_NO_ENERGY_COMPENSATION");
     // The elliptical GGX lobe's own taps (ibl_shading.glsl): isotropic lobes keep the old read.
-    if (!lambert && p.alphaX != p.alphaY) defines.push_back("PBR_ANISOTROPIC");
+    if (!lambert && !isotropic) defines.push_back("PBR_ANISOTROPIC");
     // Rough-lobe reads whose fade (smoothstep) has not started at this roughness.
     if (!lambert && p.perceptualRoughness <= fades::kGrazingFade.x)
         defines.push_back("PBR_NO_GRAZING_LOBE");
@@ -183,8 +184,7 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p, bool s
     // One DFG read for the specular and diffuse albedos, E = A + B for the multiple-scattering
     // lobe (ibl_shading.glsl): isotropic, and msRoughness (sqrt(sqrt(alphaX alphaY))) the
     // roughness itself up to float rounding (not where GGX_ALPHA_MIN raised the alphas).
-    if (!lambert && p.alphaX == p.alphaY &&
-        std::abs(p.msRoughness - p.perceptualRoughness) <= 1e-6f)
+    if (!lambert && isotropic && std::abs(p.msRoughness - p.perceptualRoughness) <= 1e-6f)
         defines.push_back("PBR_ISOTROPIC");
     std::string key = sphere ? "sphere " : "mesh ";
     for (const std::string& define : defines) key += define + " ";
