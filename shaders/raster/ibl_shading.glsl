@@ -36,7 +36,13 @@ uniform float uPrefilteredMaxLod;
 uniform float uEnvRotation;  // radians about +Y (shared rotateY)
 
 // Rotated environment lookups: the maps are built unrotated, the rotation is per frame.
+// PBR_NO_ENV_ROTATION (Renderer::shadingProgram, rotation exactly 0, the default): rotateY by 0
+// returns d up to the sign of a zero component, so the lookups are the same.
+#ifdef PBR_NO_ENV_ROTATION
+vec3 envDirection(vec3 d) { return d; }
+#else
 vec3 envDirection(vec3 d) { return rotateY(d, -uEnvRotation); }
+#endif
 // Level i of the prefiltered chain holds perceptual roughness (i / maxLod)^2 (environment_maps.h,
 // prefilterLevelRoughness): levels crowd toward the mirror, where the lobe changes fastest, so
 // a roughness between two levels blends two similar lobes (with a linear spacing, roughness 0.03

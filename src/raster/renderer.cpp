@@ -145,7 +145,8 @@ const gl::Program& Renderer::backgroundProgram(BackgroundKind kind) const {
     return backgroundVariants_.emplace(mode, std::move(program)).first->second;
 }
 
-const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p, bool sphere) const {
+const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p, bool sphere,
+                                            bool envRotated) const {
     // A lobe whose weight is exactly 0 is compiled out (surface_shading.glsl sets it to that
     // same 0, so the image does not change): llvmpipe runs both sides of a branch for a SIMD
     // batch, and the unused transmission, clearcoat, sheen and subsurface code was a third of
@@ -186,6 +187,9 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p, bool s
     // roughness itself up to float rounding (not where GGX_ALPHA_MIN raised the alphas).
     if (!lambert && isotropic && std::abs(p.msRoughness - p.perceptualRoughness) <= 1e-6f)
         defines.push_back("PBR_ISOTROPIC");
+    // The default rotation, 0, skips every lookup's rotateY (ibl_shading.glsl's envDirection); a
+    // rotation slider crosses 0 rarely (a compile each way, cached).
+    if (!envRotated) defines.push_back("PBR_NO_ENV_ROTATION");
     std::string key = sphere ? "sphere " : "mesh ";
     for (const std::string& define : defines) key += define + " ";
     auto it = shadingVariants_.find(key);
@@ -334,7 +338,8 @@ void Renderer::drawModel(const Scene& scene, const CameraFrame& frame,
 
     const shading::BsdfParams params =
         shading::makeBsdfParams(scene.material, scene.energyCompensation);
-    const gl::Program& shading = shadingProgram(params, sphere_);
+    const gl::Program& shading =
+        shadingProgram(params, sphere_, scene.environmentRotationDeg != 0.0f);
     shading.use();
     shading.set("uViewProjection", viewProjection);
     shading.set("uEye", frame.eye);

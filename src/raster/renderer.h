@@ -102,8 +102,9 @@ class Renderer {
 
   private:
     // The shading program specialised for the lobes `p` uses, for meshes or the sphere impostor
-    // (compiled on first use, cached).
-    const gl::Program& shadingProgram(const shading::BsdfParams& p, bool sphere) const;
+    // (compiled on first use, cached); `envRotated`: the scene's environment rotation is not 0.
+    const gl::Program& shadingProgram(const shading::BsdfParams& p, bool sphere,
+                                      bool envRotated) const;
     // The passes of draw(): the model into the bound multisampled framebuffer, then the
     // background behind the resolved model in the bound single-sample one.
     // `spherePattern`: the samples whose coverage the sphere impostor computes (the sphere
