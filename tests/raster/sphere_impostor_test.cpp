@@ -264,7 +264,8 @@ TEST(SphereImpostor, CoverageIsTheShareOfSampleRaysThatHit) {
 }
 
 // Where the background is not drawn (the hole of raster::backgroundCover) every point of the
-// pixel sees the sphere, so its alpha is exactly 1 and the composite adds nothing; and the hull
+// pixel sees the sphere, so its alpha is exactly 1 and the composite adds nothing; no pixel is in
+// two of its triangles (the composite adds the background once); and the hull
 // holds the centre of every pixel that has a covered point (a 5x5 grid over the pixel, corners
 // included, stands for its samples). Pixel centres within 0.01 px of an edge are not judged.
 // Measured at the default 1280x720 view: 328296 of the disc's 339496 whole pixels skipped.
@@ -300,7 +301,7 @@ TEST(SphereImpostor, BackgroundHoleAndHullFitTheSilhouette) {
             hull[i] = ndcToWindow(glm::vec2(s.hullCorners[i]) / s.hullCorners[i].w, v.w, v.h);
         for (int i = 0; i < cover.vertexCount; ++i)
             coverWindow[i] = ndcToWindow(cover.vertices[i], v.w, v.h);
-        int skipped = 0, whole = 0, badHole = 0, badHull = 0;
+        int skipped = 0, whole = 0, badHole = 0, badHull = 0, drawnTwice = 0;
         for (int y = 0; y < v.h; ++y)
             for (int x = 0; x < v.w; ++x) {
                 const glm::vec2 corner(static_cast<float>(x), static_cast<float>(y));
@@ -313,8 +314,13 @@ TEST(SphereImpostor, BackgroundHoleAndHullFitTheSilhouette) {
                 whole += hits == 25 ? 1 : 0;
                 const glm::vec2 centre = corner + 0.5f;
                 bool mayDraw = false;
-                for (int t = 0; t + 2 < cover.vertexCount && !mayDraw; t += 3)
-                    mayDraw = insideConvexPolygon(centre, &coverWindow[t], 3, -0.01f);
+                int drawnBy = 0;  // triangles that hold the centre 0.01 px inside their edges
+                for (int t = 0; t + 2 < cover.vertexCount; t += 3) {
+                    mayDraw |= insideConvexPolygon(centre, &coverWindow[t], 3, -0.01f);
+                    drawnBy += insideConvexPolygon(centre, &coverWindow[t], 3, 0.01f) ? 1 : 0;
+                }
+                // The composite adds the background once: the triangles must not overlap.
+                drawnTwice += drawnBy > 1 ? 1 : 0;
                 if (!mayDraw) {
                     ++skipped;
                     badHole += hits < 25 ? 1 : 0;
@@ -326,6 +332,7 @@ TEST(SphereImpostor, BackgroundHoleAndHullFitTheSilhouette) {
                     static_cast<double>(v.distance), skipped, whole);
         EXPECT_EQ(badHole, 0) << v.w << "x" << v.h << " distance " << v.distance;
         EXPECT_EQ(badHull, 0) << v.w << "x" << v.h << " distance " << v.distance;
+        EXPECT_EQ(drawnTwice, 0) << v.w << "x" << v.h << " distance " << v.distance;
         // The hole does its job where the sphere is large on the screen: measured 96.7% of the
         // whole pixels at 1280x720 and 94.1% at 128x128 (the 16-gon holds 97.4% of the disc,
         // less the 1.5 px erosion).
