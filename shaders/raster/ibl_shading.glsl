@@ -520,30 +520,46 @@ float specularLean(float alpha, float perceptualRoughness) {
 }
 
 // The radiance of Schlick's grazing part B = int f_GGX(F = 1) (1 - VoH)^5 NoL of a rough lobe.
-// Its NoL-weighted mean direction lies 67-70 degrees from N away from V, 0.87-0.97 long, at every
-// roughness from 0.5 to 1 and every NoV (quadrature of the shared GGX, height-correlated G: at
-// roughness 0.9 and NoV 0.5 it is 68 degrees, R 60, the F0 A part 8), beyond R toward the far
-// horizon, like the sheen (sheenRadiance): it is read there, as a prefiltered lobe kGrazingAngle
-// from N at kGrazingRoughness, faded in over kGrazingFade (below it B lies about R and keeps the
-// GGX lobe's read). Against a 2048-spp trace of the B part alone (specular 0, baseColor 0, sheen
-// 0; studio), velvet/rubber relMAE 1.021/1.203 with B read in the GGX lobe (2x bright at the
-// rim); angle/roughness 62/0.45 0.540/0.508, 68/0.45 0.380/0.324, 74/0.35 0.495/0.451, 74/0.45
-// 0.302/0.257, 74/0.55 0.282/0.299, 80/0.45 0.375/0.361; the whole table's total, 74/0.45 1.8762,
-// 74/0.5 1.8817, the sheen's own read 1.9148. Fade 0.4-0.6 (table total 1.8762; 0.3-0.5 1.8792,
-// red_plastic outdoor 0.027 -> 0.030; 0.2-0.5 1.8999; 0.5-0.7 1.8758, skin studio 0.032 ->
-// 0.035). Re-measured with the tap count from the lower level (table total 1.7498 at 0.4-0.6):
-// 0.4-0.5 1.7486, skin studio/outdoor 0.0335/0.0214 -> 0.0314/0.0223 (skin, roughness 0.5, is
-// the only preset inside 0.4-0.6; 0.45-0.55 leaves its weight at 0.5 and the table unchanged).
+// Its NoL-weighted mean direction lies 67-70 degrees from N away from V, 0.87-0.97 long, at
+// every roughness from 0.5 to 1 and every NoV (quadrature of the shared GGX, height-correlated
+// G: at roughness 0.9 and NoV 0.5 it is 68 degrees, R 60, the F0 A part 8), beyond R toward the
+// far horizon, like the sheen (sheenRadiance): it is read there, as a prefiltered lobe
+// kGrazingAngle from N (at roughness 0.45 in these scans; kGrazingRoughness below), faded in
+// over kGrazingFade (below it B lies about R and keeps the GGX lobe's read). Against a 2048-spp
+// trace of the B part alone (specular 0, baseColor 0, sheen 0; studio), velvet/rubber relMAE
+// 1.021/1.203 with B read in the GGX lobe (2x bright at the rim); angle/roughness 62/0.45
+// 0.540/0.508, 68/0.45 0.380/0.324, 74/0.35 0.495/0.451, 74/0.45 0.302/0.257, 74/0.55
+// 0.282/0.299, 80/0.45 0.375/0.361; the whole table's total, 74/0.45 1.8762, 74/0.5 1.8817, the
+// sheen's own read 1.9148. Fade 0.4-0.6 (table total 1.8762; 0.3-0.5 1.8792, red_plastic outdoor
+// 0.027 -> 0.030; 0.2-0.5 1.8999; 0.5-0.7 1.8758, skin studio 0.032 -> 0.035). Re-measured with
+// the tap count from the lower level (table total 1.7498 at 0.4-0.6): 0.4-0.5 1.7486, skin
+// studio/outdoor 0.0335/0.0214 -> 0.0314/0.0223 (skin, roughness 0.5, is the only preset inside
+// 0.4-0.6; 0.45-0.55 leaves its weight at 0.5 and the table unchanged).
+// The read's roughness grows with the material's: a lobe of roughness 0.5 has a narrower B than
+// one of 1 (skin's B alone against a 2048-spp trace (specular 0, baseColor 0), studio relMAE at
+// a fixed kGrazingRoughness 0.3/0.35/0.45/0.55/0.65: 0.290/0.281/0.524/0.809/1.072, 1.46-1.59x
+// bright at NoV < 0.2 and 0.73-0.85x dark at NoV 0.6-0.9 at 0.45; the whole table at a fixed
+// 0.35/0.4/0.45/0.5: skin studio 0.0287/0.0298/0.0314/0.0335, rubber (0.9) 0.0300/0.0249/0.0238/
+// 0.0262, velvet (1) 0.0407/0.0393/0.0381/0.0371). So it is linear in the material's roughness,
+// kGrazingRoughness.x at 0.5 (and below, inside kGrazingFade) to .y at 1. Table relMAE studio/
+// outdoor (was total 1.5766, skin 0.0314/0.0223, rubber 0.0238/0.0183, velvet 0.0381/0.0212) by
+// (x, y): (0.25, 0.45) 1.5733, (0.25, 0.5) 1.5724, (0.28, 0.45) 1.5708, (0.3, 0.45) 1.5699, skin
+// 0.0285/0.0186; (0.3, 0.5) 1.5700, rubber 0.0241/0.0186, velvet 0.0371/0.0215; (0.3, 0.55)
+// 1.5743, rubber 0.0262/0.0211; (0.32, 0.45) 1.5697, skin 0.0285/0.0184; (0.35, 0.45) 1.5708;
+// (0.35, 0.55) 1.5766; (0.3, 0.475) 1.5694: skin 0.0285/0.0186, rubber 0.0237/0.0180, velvet
+// 0.0376/0.0214, no cell up by more than 0.0002 (rough_aluminium outdoor).
 // The chain's uniform environment gives 1: the furnace is unchanged.
 const float kGrazingAngle = 1.2915f;  // 74 degrees
-const float kGrazingRoughness = 0.45f;
+const vec2 kGrazingRoughness = vec2(0.3f, 0.475f);
 vec3 grazingLobeRadiance(vec3 N, vec3 T, vec3 V, float NoV, float perceptualRoughness,
                          vec3 lobe) {
     float w = smoothstep(kGrazingFade.x, kGrazingFade.y, perceptualRoughness);
     if (w <= 0.0f) return lobe;
     vec3 toward = towardView(N, T, V, NoV);
     vec3 d = cos(kGrazingAngle) * N - sin(kGrazingAngle) * toward;
-    return mix(lobe, prefilteredRadiance(d, kGrazingRoughness), w);
+    float roughness = mix(kGrazingRoughness.x, kGrazingRoughness.y,
+                          saturate(2.0f * perceptualRoughness - 1.0f));
+    return mix(lobe, prefilteredRadiance(d, roughness), w);
 }
 
 // The F0 A part of the roughest GGX lobes, int f_GGX(F = 1) (1 - (1 - VoH)^5) NoL, is near
