@@ -158,10 +158,19 @@ vec3 subsurfaceDiffuseRadiance(DiffuseMoments m, float NoV, float perceptualRoug
 // 0.7 0.0394/0.0225, 0.6 0.0389/0.0242; at 0.7, kSheenRoughness 0.4 0.0488/0.0254 and 0.6
 // 0.0501/0.0310. A linear lobe a + b_n NoL + b_t (t.l) matching the same moments through E0 and
 // M0 measured 1.205/0.181 on the sheen alone: it weighs the side horizons, where the sheen is
-// ~0, as much as the far one. The chain's uniform environment gives 1: the furnace is unchanged.
-const float kSheenRoughness = 0.5f;
+// ~0, as much as the far one. Re-fitted after the grazing B read's roughness (grazingLobeRadiance;
+// velvet 0.0376/0.0214 at 0.5 / 0.7, 2-6% dark on every studio NoV ring, its sheen alone against
+// a 2048-spp trace 0.72-0.85x): (kSheenRoughness, kSheenCentroidNormalScale) (0.5, 0.6)
+// 0.0404/0.0229, (0.5, 0.8) 0.0383/0.0209, (0.45, 0.7) 0.0464/0.0213, (0.55, 0.7) 0.0352/0.0245,
+// (0.6, 0.7) 0.0396/0.0292, (0.51, 0.75) 0.0367/0.0213, (0.52, 0.7) 0.0357/0.0223, (0.52, 0.8)
+// 0.0369/0.0214, (0.53, 0.7) 0.0352/0.0229, (0.53, 0.75) 0.0356/0.0223, (0.54, 0.8)
+// 0.0365/0.0225, (0.54, 0.85) 0.0380/0.0223, (0.56, 0.85) 0.0386/0.0236; kSheenRoughnessSlope
+// -1 / -3 at (0.5, 0.7) 0.0384/0.0214, 0.0372/0.0216. (0.52, 0.75): 0.0360/0.0217, the studio
+// gain whose outdoor cost stays within 0.001 of the table before (0.0212). Only velvet has sheen.
+// The chain's uniform environment gives 1: the furnace is unchanged.
+const float kSheenRoughness = 0.52f;
 const float kSheenRoughnessSlope = -1.96f;
-const float kSheenCentroidNormalScale = 0.7f;
+const float kSheenCentroidNormalScale = 0.75f;
 vec3 sheenRadiance(vec3 N, vec3 T, vec3 V, float NoV) {
     vec3 toward = towardView(N, T, V, NoV);
     vec2 c = sheenCentroid(NoV);
