@@ -226,6 +226,27 @@ vec3 horizonShiftedAxis(vec3 N, vec3 R, float alpha) {
 // brushed_steel + copper + polished_gold relMAE sums 1.23/0.87/0.81/1.68 at 128 spp).
 // dRdx, dRdy: R's change over the fragment (dFdx, dFdy), whose box footprint joins C.
 const float kLobeTapSpread = 0.6f;
+// The trilinear read between prefiltered levels k and k + 1 blends their lobes by the fraction
+// f of lod, a mix whose shape matches the lobe between them differently in each interval: the
+// levels' alphas (k / 5)^4 are 0.0016, 0.026, 0.13, 0.41, so level 2 is 16x wider than level 1
+// and a linear f lets it blur a polished lobe's lights (polished_gold, alpha 0.0225, minor alpha
+// in [1, 2)), while in [3, 4) the sharper level 3 keeps too much of a rough lobe's peak. f is
+// read as f + b f (1 - f), b by interval: (lod < 2, [2, 3), >= 3). Table relMAE studio/outdoor
+// (from total 1.5681: polished_gold 0.1323/0.0665, copper 0.1975/0.0476, red_plastic
+// 0.0433/0.0247, rough_aluminium 0.1228/0.0684, car_paint 0.1276/0.0525). First as f^p, the
+// same p in every interval: 0.6 1.6929 (from 1.5766), 0.8 1.5990, 1.25 1.6020, 1.6 1.6795; p by
+// interval: (1.25, 1, 1) 1.5322, gold 0.1068/0.0562; (1.5, 1, 1) 1.5067, gold 0.0871/0.0502;
+// (1.75, 1, 0.8) 1.4828, gold 0.0733/0.0477; (2, 1, 0.8) 1.4866; (2.25, 1, 0.8) 1.5008; (3, 1,
+// 0.8) 1.5524; (1.5, 1, 0.8) 1.4989, rough_aluminium 0.1191/0.0680, car_paint 0.1247/0.0518;
+// (2, 1, 0.6) 1.4934, rough_aluminium 0.1256/0.0699; [2, 3) at (2, p, 0.8): 0.8 1.4918 (1.5
+// first), copper 0.1891/0.0519, red_plastic 0.0427/0.0260; 0.9 1.4786, copper outdoor 0.0488;
+// 0.95 1.4817; 1.1 1.5004, copper 0.2065/0.0497; (1.75, 0.95, 0.8) 1.4779. The pow cost the
+// red_plastic 720p frame 1.0-1.4% of CPU (3 runs), so the same bend as a quadratic: b (-0.6,
+// 0.07, 0.3) 1.4915, (-0.8, 0.07, 0.3) 1.4800, (-0.9, 0.07, 0.3) 1.4797, gold 0.0721/0.0473,
+// (-1, 0.07, 0.3) 1.4849, (-0.8, 0, 0.3) 1.4849, (-0.8, 0.07, 0.4) 1.4821, (-0.9, 0.07, 0.2)
+// 1.4790, rough_aluminium 0.1194/0.0682, (-0.9, 0.12, 0.3) 1.4769, copper 0.1924/0.0483,
+// red_plastic 0.0427/0.0247; (-0.9, 0.12, 0.2) 1.4763, no cell up by more than 0.001.
+const vec3 kLevelBlendBend = vec3(-0.9f, 0.12f, 0.2f);
 const int kMaxLobeTaps = 8;
 const float kLevelTaps = 5.0f;
 // lean: the lobe's axis is normalize(mix(N, R, lean)) (specularLean; 1 reads about R).
@@ -304,6 +325,9 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     // a global kMaxLobeTaps of 6 / 5 1.7582 / 1.7757 (brushed_steel studio 0.3946 / 0.4094).
     float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, minorAlpha);
     float lod = prefilteredLod(sqrt(minorAlpha));
+    float lodFraction = fract(lod);
+    lod += lodFraction * (1.0f - lodFraction) *
+           (lod < 2.0f ? kLevelBlendBend.x : (lod < 3.0f ? kLevelBlendBend.y : kLevelBlendBend.z));
     float levelAlpha = mix(minorAlpha, prefilterLevelAlpha(floor(lod)), t);
     float minorTaps = ceil(1.5f * spread / max(minorAlpha, 1e-4f));
     float levelTaps = min(ceil(1.5f * spread / max(levelAlpha, 1e-4f)), kLevelTaps);
