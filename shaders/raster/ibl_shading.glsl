@@ -164,10 +164,19 @@ vec3 subsurfaceDiffuseRadiance(DiffuseMoments m, float NoV, float perceptualRoug
 // 0.7 0.0394/0.0225, 0.6 0.0389/0.0242; at 0.7, kSheenRoughness 0.4 0.0488/0.0254 and 0.6
 // 0.0501/0.0310. A linear lobe a + b_n NoL + b_t (t.l) matching the same moments through E0 and
 // M0 measured 1.205/0.181 on the sheen alone: it weighs the side horizons, where the sheen is
-// ~0, as much as the far one. The chain's uniform environment gives 1: the furnace is unchanged.
-const float kSheenRoughness = 0.5f;
+// ~0, as much as the far one. Re-fitted after the grazing B read's roughness (grazingLobeRadiance;
+// velvet 0.0376/0.0214 at 0.5 / 0.7, 2-6% dark on every studio NoV ring, its sheen alone against
+// a 2048-spp trace 0.72-0.85x): (kSheenRoughness, kSheenCentroidNormalScale) (0.5, 0.6)
+// 0.0404/0.0229, (0.5, 0.8) 0.0383/0.0209, (0.45, 0.7) 0.0464/0.0213, (0.55, 0.7) 0.0352/0.0245,
+// (0.6, 0.7) 0.0396/0.0292, (0.51, 0.75) 0.0367/0.0213, (0.52, 0.7) 0.0357/0.0223, (0.52, 0.8)
+// 0.0369/0.0214, (0.53, 0.7) 0.0352/0.0229, (0.53, 0.75) 0.0356/0.0223, (0.54, 0.8)
+// 0.0365/0.0225, (0.54, 0.85) 0.0380/0.0223, (0.56, 0.85) 0.0386/0.0236; kSheenRoughnessSlope
+// -1 / -3 at (0.5, 0.7) 0.0384/0.0214, 0.0372/0.0216. (0.52, 0.75): 0.0360/0.0217, the studio
+// gain whose outdoor cost stays within 0.001 of the table before (0.0212). Only velvet has sheen.
+// The chain's uniform environment gives 1: the furnace is unchanged.
+const float kSheenRoughness = 0.52f;
 const float kSheenRoughnessSlope = -1.96f;
-const float kSheenCentroidNormalScale = 0.7f;
+const float kSheenCentroidNormalScale = 0.75f;
 vec3 sheenRadiance(vec3 N, vec3 T, vec3 V, float NoV) {
     vec3 toward = towardView(N, T, V, NoV);
     vec2 c = sheenCentroid(NoV);
@@ -223,6 +232,27 @@ vec3 horizonShiftedAxis(vec3 N, vec3 R, float alpha) {
 // brushed_steel + copper + polished_gold relMAE sums 1.23/0.87/0.81/1.68 at 128 spp).
 // dRdx, dRdy: R's change over the fragment (dFdx, dFdy), whose box footprint joins C.
 const float kLobeTapSpread = 0.6f;
+// The trilinear read between prefiltered levels k and k + 1 blends their lobes by the fraction
+// f of lod, a mix whose shape matches the lobe between them differently in each interval: the
+// levels' alphas (k / 5)^4 are 0.0016, 0.026, 0.13, 0.41, so level 2 is 16x wider than level 1
+// and a linear f lets it blur a polished lobe's lights (polished_gold, alpha 0.0225, minor alpha
+// in [1, 2)), while in [3, 4) the sharper level 3 keeps too much of a rough lobe's peak. f is
+// read as f + b f (1 - f), b by interval: (lod < 2, [2, 3), >= 3). Table relMAE studio/outdoor
+// (from total 1.5681: polished_gold 0.1323/0.0665, copper 0.1975/0.0476, red_plastic
+// 0.0433/0.0247, rough_aluminium 0.1228/0.0684, car_paint 0.1276/0.0525). First as f^p, the
+// same p in every interval: 0.6 1.6929 (from 1.5766), 0.8 1.5990, 1.25 1.6020, 1.6 1.6795; p by
+// interval: (1.25, 1, 1) 1.5322, gold 0.1068/0.0562; (1.5, 1, 1) 1.5067, gold 0.0871/0.0502;
+// (1.75, 1, 0.8) 1.4828, gold 0.0733/0.0477; (2, 1, 0.8) 1.4866; (2.25, 1, 0.8) 1.5008; (3, 1,
+// 0.8) 1.5524; (1.5, 1, 0.8) 1.4989, rough_aluminium 0.1191/0.0680, car_paint 0.1247/0.0518;
+// (2, 1, 0.6) 1.4934, rough_aluminium 0.1256/0.0699; [2, 3) at (2, p, 0.8): 0.8 1.4918 (1.5
+// first), copper 0.1891/0.0519, red_plastic 0.0427/0.0260; 0.9 1.4786, copper outdoor 0.0488;
+// 0.95 1.4817; 1.1 1.5004, copper 0.2065/0.0497; (1.75, 0.95, 0.8) 1.4779. The pow cost the
+// red_plastic 720p frame 1.0-1.4% of CPU (3 runs), so the same bend as a quadratic: b (-0.6,
+// 0.07, 0.3) 1.4915, (-0.8, 0.07, 0.3) 1.4800, (-0.9, 0.07, 0.3) 1.4797, gold 0.0721/0.0473,
+// (-1, 0.07, 0.3) 1.4849, (-0.8, 0, 0.3) 1.4849, (-0.8, 0.07, 0.4) 1.4821, (-0.9, 0.07, 0.2)
+// 1.4790, rough_aluminium 0.1194/0.0682, (-0.9, 0.12, 0.3) 1.4769, copper 0.1924/0.0483,
+// red_plastic 0.0427/0.0247; (-0.9, 0.12, 0.2) 1.4763, no cell up by more than 0.001.
+const vec3 kLevelBlendBend = vec3(-0.9f, 0.12f, 0.2f);
 const int kMaxLobeTaps = 8;
 const float kLevelTaps = 5.0f;
 // lean: the lobe's axis is normalize(mix(N, R, lean)) (specularLean; 1 reads about R).
@@ -301,6 +331,9 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     // a global kMaxLobeTaps of 6 / 5 1.7582 / 1.7757 (brushed_steel studio 0.3946 / 0.4094).
     float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, minorAlpha);
     float lod = prefilteredLod(sqrt(minorAlpha));
+    float lodFraction = fract(lod);
+    lod += lodFraction * (1.0f - lodFraction) *
+           (lod < 2.0f ? kLevelBlendBend.x : (lod < 3.0f ? kLevelBlendBend.y : kLevelBlendBend.z));
     float levelAlpha = mix(minorAlpha, prefilterLevelAlpha(floor(lod)), t);
     float minorTaps = ceil(1.5f * spread / max(minorAlpha, 1e-4f));
     float levelTaps = min(ceil(1.5f * spread / max(levelAlpha, 1e-4f)), kLevelTaps);
@@ -526,30 +559,46 @@ float specularLean(float alpha, float perceptualRoughness) {
 }
 
 // The radiance of Schlick's grazing part B = int f_GGX(F = 1) (1 - VoH)^5 NoL of a rough lobe.
-// Its NoL-weighted mean direction lies 67-70 degrees from N away from V, 0.87-0.97 long, at every
-// roughness from 0.5 to 1 and every NoV (quadrature of the shared GGX, height-correlated G: at
-// roughness 0.9 and NoV 0.5 it is 68 degrees, R 60, the F0 A part 8), beyond R toward the far
-// horizon, like the sheen (sheenRadiance): it is read there, as a prefiltered lobe kGrazingAngle
-// from N at kGrazingRoughness, faded in over kGrazingFade (below it B lies about R and keeps the
-// GGX lobe's read). Against a 2048-spp trace of the B part alone (specular 0, baseColor 0, sheen
-// 0; studio), velvet/rubber relMAE 1.021/1.203 with B read in the GGX lobe (2x bright at the
-// rim); angle/roughness 62/0.45 0.540/0.508, 68/0.45 0.380/0.324, 74/0.35 0.495/0.451, 74/0.45
-// 0.302/0.257, 74/0.55 0.282/0.299, 80/0.45 0.375/0.361; the whole table's total, 74/0.45 1.8762,
-// 74/0.5 1.8817, the sheen's own read 1.9148. Fade 0.4-0.6 (table total 1.8762; 0.3-0.5 1.8792,
-// red_plastic outdoor 0.027 -> 0.030; 0.2-0.5 1.8999; 0.5-0.7 1.8758, skin studio 0.032 ->
-// 0.035). Re-measured with the tap count from the lower level (table total 1.7498 at 0.4-0.6):
-// 0.4-0.5 1.7486, skin studio/outdoor 0.0335/0.0214 -> 0.0314/0.0223 (skin, roughness 0.5, is
-// the only preset inside 0.4-0.6; 0.45-0.55 leaves its weight at 0.5 and the table unchanged).
+// Its NoL-weighted mean direction lies 67-70 degrees from N away from V, 0.87-0.97 long, at
+// every roughness from 0.5 to 1 and every NoV (quadrature of the shared GGX, height-correlated
+// G: at roughness 0.9 and NoV 0.5 it is 68 degrees, R 60, the F0 A part 8), beyond R toward the
+// far horizon, like the sheen (sheenRadiance): it is read there, as a prefiltered lobe
+// kGrazingAngle from N (at roughness 0.45 in these scans; kGrazingRoughness below), faded in
+// over kGrazingFade (below it B lies about R and keeps the GGX lobe's read). Against a 2048-spp
+// trace of the B part alone (specular 0, baseColor 0, sheen 0; studio), velvet/rubber relMAE
+// 1.021/1.203 with B read in the GGX lobe (2x bright at the rim); angle/roughness 62/0.45
+// 0.540/0.508, 68/0.45 0.380/0.324, 74/0.35 0.495/0.451, 74/0.45 0.302/0.257, 74/0.55
+// 0.282/0.299, 80/0.45 0.375/0.361; the whole table's total, 74/0.45 1.8762, 74/0.5 1.8817, the
+// sheen's own read 1.9148. Fade 0.4-0.6 (table total 1.8762; 0.3-0.5 1.8792, red_plastic outdoor
+// 0.027 -> 0.030; 0.2-0.5 1.8999; 0.5-0.7 1.8758, skin studio 0.032 -> 0.035). Re-measured with
+// the tap count from the lower level (table total 1.7498 at 0.4-0.6): 0.4-0.5 1.7486, skin
+// studio/outdoor 0.0335/0.0214 -> 0.0314/0.0223 (skin, roughness 0.5, is the only preset inside
+// 0.4-0.6; 0.45-0.55 leaves its weight at 0.5 and the table unchanged).
+// The read's roughness grows with the material's: a lobe of roughness 0.5 has a narrower B than
+// one of 1 (skin's B alone against a 2048-spp trace (specular 0, baseColor 0), studio relMAE at
+// a fixed kGrazingRoughness 0.3/0.35/0.45/0.55/0.65: 0.290/0.281/0.524/0.809/1.072, 1.46-1.59x
+// bright at NoV < 0.2 and 0.73-0.85x dark at NoV 0.6-0.9 at 0.45; the whole table at a fixed
+// 0.35/0.4/0.45/0.5: skin studio 0.0287/0.0298/0.0314/0.0335, rubber (0.9) 0.0300/0.0249/0.0238/
+// 0.0262, velvet (1) 0.0407/0.0393/0.0381/0.0371). So it is linear in the material's roughness,
+// kGrazingRoughness.x at 0.5 (and below, inside kGrazingFade) to .y at 1. Table relMAE studio/
+// outdoor (was total 1.5766, skin 0.0314/0.0223, rubber 0.0238/0.0183, velvet 0.0381/0.0212) by
+// (x, y): (0.25, 0.45) 1.5733, (0.25, 0.5) 1.5724, (0.28, 0.45) 1.5708, (0.3, 0.45) 1.5699, skin
+// 0.0285/0.0186; (0.3, 0.5) 1.5700, rubber 0.0241/0.0186, velvet 0.0371/0.0215; (0.3, 0.55)
+// 1.5743, rubber 0.0262/0.0211; (0.32, 0.45) 1.5697, skin 0.0285/0.0184; (0.35, 0.45) 1.5708;
+// (0.35, 0.55) 1.5766; (0.3, 0.475) 1.5694: skin 0.0285/0.0186, rubber 0.0237/0.0180, velvet
+// 0.0376/0.0214, no cell up by more than 0.0002 (rough_aluminium outdoor).
 // The chain's uniform environment gives 1: the furnace is unchanged.
 const float kGrazingAngle = 1.2915f;  // 74 degrees
-const float kGrazingRoughness = 0.45f;
+const vec2 kGrazingRoughness = vec2(0.3f, 0.475f);
 vec3 grazingLobeRadiance(vec3 N, vec3 T, vec3 V, float NoV, float perceptualRoughness,
                          vec3 lobe) {
     float w = smoothstep(kGrazingFade.x, kGrazingFade.y, perceptualRoughness);
     if (w <= 0.0f) return lobe;
     vec3 toward = towardView(N, T, V, NoV);
     vec3 d = cos(kGrazingAngle) * N - sin(kGrazingAngle) * toward;
-    return mix(lobe, prefilteredRadiance(d, kGrazingRoughness), w);
+    float roughness = mix(kGrazingRoughness.x, kGrazingRoughness.y,
+                          saturate(2.0f * perceptualRoughness - 1.0f));
+    return mix(lobe, prefilteredRadiance(d, roughness), w);
 }
 
 // The F0 A part of the roughest GGX lobes, int f_GGX(F = 1) (1 - (1 - VoH)^5) NoL, is near
