@@ -63,6 +63,27 @@ glm::vec2 ndcToWindow(glm::vec2 ndc, int w, int h) {
                      (ndc.y + 1.0f) * 0.5f * static_cast<float>(h));
 }
 
+// An orbit view of the unit sphere for the impostor's geometric tests, with the renderer's own
+// depth planes (the hull's and the hole's fallbacks test the near one).
+struct View {
+    int w, h;
+    float distance, azimuth, elevation;
+    glm::vec3 target;
+
+    CameraFrame frame() const {
+        OrbitCamera camera;
+        camera.distance = distance;
+        camera.azimuthDeg = azimuth;
+        camera.elevationDeg = elevation;
+        camera.target = target;
+        return cameraFrame(camera, w, h);
+    }
+    glm::mat4 viewProjection(const CameraFrame& f) const {
+        const DepthRange depth = depthRange(f, glm::vec3(0.0f), 1.0f);
+        return projectionMatrix(f, depth.zNear, depth.zFar) * viewMatrix(f);
+    }
+};
+
 int partialPixels(const Image& image) {
     int n = 0;
     for (const glm::vec4& p : image.pixels) n += (p.a > 0.0f && p.a < 1.0f) ? 1 : 0;
@@ -270,11 +291,6 @@ TEST(SphereImpostor, CoverageIsTheShareOfSampleRaysThatHit) {
 // included, stands for its samples). Pixel centres within 0.01 px of an edge are not judged.
 // Measured at the default 1280x720 view: 328296 of the disc's 339496 whole pixels skipped.
 TEST(SphereImpostor, BackgroundHoleAndHullFitTheSilhouette) {
-    struct View {
-        int w, h;
-        float distance, azimuth, elevation;
-        glm::vec3 target;
-    };
     const View views[] = {{1280, 720, 4.2f, 0.0f, 0.0f, glm::vec3(0.0f)},
                           {128, 128, 4.2f, 30.0f, 15.0f, glm::vec3(0.0f)},
                           {96, 64, 3.1f, 40.0f, -25.0f, glm::vec3(0.2f, -0.1f, 0.3f)},
@@ -282,16 +298,8 @@ TEST(SphereImpostor, BackgroundHoleAndHullFitTheSilhouette) {
                           {64, 64, 1.3f, 10.0f, 70.0f, glm::vec3(0.0f)},
                           {64, 64, 60.0f, 0.0f, 0.0f, glm::vec3(0.0f)}};
     for (const View& v : views) {
-        OrbitCamera camera;
-        camera.distance = v.distance;
-        camera.azimuthDeg = v.azimuth;
-        camera.elevationDeg = v.elevation;
-        camera.target = v.target;
-        const CameraFrame frame = cameraFrame(camera, v.w, v.h);
-        // The renderer's own depth planes: the hull's and the hole's fallbacks test the near one.
-        const DepthRange depth = depthRange(frame, glm::vec3(0.0f), 1.0f);
-        const glm::mat4 viewProjection =
-            projectionMatrix(frame, depth.zNear, depth.zFar) * viewMatrix(frame);
+        const CameraFrame frame = v.frame();
+        const glm::mat4 viewProjection = v.viewProjection(frame);
         const raster::SphereImpostor s = raster::sphereImpostor(frame, viewProjection, v.w, v.h);
         const raster::BackgroundCover cover =
             raster::backgroundCover(frame, viewProjection, v.w, v.h);
@@ -350,11 +358,6 @@ TEST(SphereImpostor, BackgroundHoleAndHullFitTheSilhouette) {
 // the tests (~1e-6): no point may disagree. Measured at the default 1280x720 view: 84368 of the
 // 84520 quads whose points all hit skip the per-sample loop.
 TEST(SphereImpostor, QuadTestsAgreeWithEverySampleOfTheQuad) {
-    struct View {
-        int w, h;
-        float distance, azimuth, elevation;
-        glm::vec3 target;
-    };
     const View views[] = {{1280, 720, 4.2f, 0.0f, 0.0f, glm::vec3(0.0f)},
                           {96, 64, 3.1f, 40.0f, -25.0f, glm::vec3(0.2f, -0.1f, 0.3f)},
                           {128, 96, 4.2f, 0.0f, 0.0f, glm::vec3(1.6f, 0.0f, 0.0f)},
@@ -362,15 +365,8 @@ TEST(SphereImpostor, QuadTestsAgreeWithEverySampleOfTheQuad) {
                           {64, 64, 60.0f, 0.0f, 0.0f, glm::vec3(0.0f)},
                           {64, 64, 0.5f, 0.0f, 0.0f, glm::vec3(0.0f)}};
     for (const View& v : views) {
-        OrbitCamera camera;
-        camera.distance = v.distance;
-        camera.azimuthDeg = v.azimuth;
-        camera.elevationDeg = v.elevation;
-        camera.target = v.target;
-        const CameraFrame frame = cameraFrame(camera, v.w, v.h);
-        const DepthRange depth = depthRange(frame, glm::vec3(0.0f), 1.0f);
-        const glm::mat4 viewProjection =
-            projectionMatrix(frame, depth.zNear, depth.zFar) * viewMatrix(frame);
+        const CameraFrame frame = v.frame();
+        const glm::mat4 viewProjection = v.viewProjection(frame);
         const raster::SphereImpostor s = raster::sphereImpostor(frame, viewProjection, v.w, v.h);
         if (s.fullViewport) {
             EXPECT_GT(s.quadHitDiscriminant, 1.0f) << "distance " << v.distance;
