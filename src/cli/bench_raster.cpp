@@ -328,9 +328,8 @@ void run(const BenchOptions& o) {
             "200 ms | %d |\n",
             env.width, env.height, median(bake), o.runs);
         std::printf(
-            "| Renderer construction (LUT upload; shading programs are built on first draw) | %.0f "
-            "ms "
-            "| - | 1 |\n",
+            "| Renderer construction (LUT upload; shading programs are built on first draw) | "
+            "%.0f ms | - | 1 |\n",
             constructMs);
     }
     const std::string rowNames[4] = {

@@ -105,10 +105,10 @@ class Renderer {
     // (compiled on first use, cached); `envRotated`: the scene's environment rotation is not 0.
     const gl::Program& shadingProgram(const shading::BsdfParams& p, bool sphere,
                                       bool envRotated) const;
-    // The passes of draw(): the model into the bound multisampled framebuffer, then the
-    // background behind the resolved model in the bound single-sample one.
-    // `spherePattern`: the samples whose coverage the sphere impostor computes (the sphere
-    // only).
+    // The passes of draw(): the model into the bound framebuffer (a mesh into the multisampled
+    // one, the sphere impostor into the single-sample one), then the background behind the
+    // resolved model in the single-sample one. `spherePattern`: the samples whose coverage the
+    // sphere impostor computes (the sphere only).
     void drawModel(const Scene& scene, const CameraFrame& frame, const glm::mat4& viewProjection,
                    bool cullBackFaces, int width, int height,
                    const SamplePattern* spherePattern) const;
