@@ -38,6 +38,10 @@ fs::path resolve(const std::string& nameOrPath) {
 
 }  // namespace
 
+fs::path environmentPath(const std::string& nameOrPath) {
+    return resolve(nameOrPath);
+}
+
 Image loadEnvironment(const std::string& nameOrPath) {
     fs::path path = resolve(nameOrPath);
     Image image = loadImage(path);
