@@ -55,3 +55,18 @@ set_tests_properties(cli_default_headless PROPERTIES PASS_REGULAR_EXPRESSION "wr
 add_test(NAME cli_ibl_cache_store_hit_and_off
          COMMAND sh -c "d=\"$1\"; rm -rf \"$d\" && mkdir -p \"$d\" && export XDG_CACHE_HOME=\"$d/xdg\" PBRVIEW_NO_CACHE=0 && \"$0\" render --size 32x32 --no-cache --out \"$d/off.png\" && test ! -d \"$d/xdg/pbrview\" && PBRVIEW_NO_CACHE=1 \"$0\" render --size 32x32 --out \"$d/off2.png\" && test ! -d \"$d/xdg/pbrview\" && \"$0\" render --size 32x32 --out \"$d/miss.png\" && test $(ls \"$d/xdg/pbrview\" | wc -l) -eq 1 && \"$0\" render --size 32x32 --out \"$d/hit.png\" && test $(ls \"$d/xdg/pbrview\" | wc -l) -eq 1 && \"$0\" diff \"$d/hit.png\" \"$d/off.png\" --metric rmse --fail 0"
                  $<TARGET_FILE:pbrview> "${cli_dir}/ibl_cache")
+# `pbrview bench cycles` (Blender is not a build or test dependency): a missing Blender is a clear
+# error (exit 1), and so are what it cannot compare. With Blender installed, a small run checks
+# that the two renderers see the same scene: at 32x32 and 64 spp their images differ by relMAE
+# 0.081-0.084 (measured: the Principled-vs-Disney difference, 0.057 at 128x128 and 256 spp, plus both
+# renders' noise); a mirrored environment measured 0.96 (128x128), so the pattern demands < 0.2.
+pbr_cli_test(bench_cycles_without_blender 1 "cannot run Blender.*apt-get install blender"
+             bench cycles --blender /nonexistent/blender)
+pbr_cli_test(bench_cycles_refuses_subsurface 2 "subsurface" bench cycles --material skin)
+pbr_cli_test(bench_cycles_bad_spp 2 "comma-separated list" bench cycles --spp 16,x)
+find_program(PBR_BLENDER blender)
+if(PBR_BLENDER)
+    pbr_cli_test(bench_cycles_same_scene 0 "Scene check: .* relMAE 0\\.[01][0-9]* "
+                 bench cycles --blender "${PBR_BLENDER}" --size 32 --spp 64)
+    set_tests_properties(cli_bench_cycles_same_scene PROPERTIES LABELS "blender")
+endif()
