@@ -253,6 +253,42 @@ const float kLobeTapSpread = 0.6f;
 // 1.4790, rough_aluminium 0.1194/0.0682, (-0.9, 0.12, 0.3) 1.4769, copper 0.1924/0.0483,
 // red_plastic 0.0427/0.0247; (-0.9, 0.12, 0.2) 1.4763, no cell up by more than 0.001.
 const vec3 kLevelBlendBend = vec3(-0.9f, 0.12f, 0.2f);
+// What the isotropic lobe's error is (copper studio, relMAE 0.1924, 0.115 of it on the NoV
+// 0.6-0.8 rings of the key light's highlight; `pbr_reference rings`, and the signed difference
+// of raster and reference around the highlight): the raster's highlight is 15-40% too bright at
+// its peak, 20-50% too dark on a ring around it, and its skirt toward the rim is 0.3-0.6x the
+// reference's. The lobe's axis and its stretch are right: the stretch switched off (one round
+// read at the minor alpha) 0.3173, the taps across the plane of incidence instead of along it
+// 0.3734, the horizon shift is 0 there (z > 6 deviations), the blend's bend switched off 0.1975.
+// What is wrong is the shape of the read: a 0.063 lobe (copper's minor alpha at NoV 0.7) is a
+// trilinear mix of levels 2 and 3 (alpha 0.026 and 0.13, 5x apart), a sharp peak over a wide
+// skirt with the middle missing, and the taps spread it along the major axis only. Measured
+// ceilings (copper / polished_gold studio, experiments, not shipped): the same ellipse read by
+// 128 equirect taps (GGX-distributed radii x 16 azimuths, each at its share's footprint) 0.100 /
+// 0.044, i.e. half of copper's error is this two-level read; 256 visible-normal samples of the
+// shared GGX (the tracer's lobe, exact, not the small-slope ellipse) 0.049 / 0.024, the rest
+// (the ellipse model; its rim, NoV < 0.3, stays 0.5-0.67x dark with the 128 taps and is 1.07-1.22x
+// with the exact lobe). What the frame's budget allows is to fill part of the middle with the
+// taps it already makes: inside an interval of levels, by b 4 f (1 - f) (f the minor alpha's lod
+// fraction, so that the change is 0 at every level and the image stays continuous), the taps
+// move off the major axis by +-kAcrossBump 2 minorAlpha in turn (the sharper level then widens
+// across as well; the last tap of an odd count stays on the axis, so their mean is R), and
+// their spread grows by kTapSpreadBump. Both by interval (lod < 2, [2, 3), >= 3), as the bend.
+// Relative MAE (copper, red_plastic, car_paint, polished_gold, rough_aluminium studio/outdoor;
+// sum of the 10 cells from 0.7916): across b (0, 0.2, 0) 0.7790 (copper 0.1791/0.0485,
+// car_paint outdoor 0.0531), (0, 0.3, 0) 0.7798 (copper 0.1759/0.0499), (0, 0.4, 0) 0.8011,
+// (0.2, 0, 0) 0.7912, (0, 0, 0.2) 0.7971 (rough_aluminium 0.1235/0.0695); a constant offset
+// over the interval instead of the bump, 0.15: copper 0.1840/0.0482, car_paint outdoor 0.0527;
+// spread b at across (0, 0.15, 0): (0, 0, 0) 0.7832, (0.07, 0, 0) 0.7776, (0.1, 0, 0) 0.7769,
+// (0.15, 0, 0) 0.7786, (0.2, 0, 0) 0.7840 (polished_gold 0.0746/0.0466), (0, 0, +-0.1)
+// 0.7904/0.7896 (rough_aluminium 0.1302/0.0648, 0.1180/0.0758), (0.1, -0.05, 0) at across 0.2
+// 0.7800; across (0.1, 0.15, 0) 0.7772, (0, 0.2, 0) with spread (0.1, 0, 0) 0.7725 (car_paint
+// outdoor +0.0010). Reading the two levels at separate integer lods with the wider one's taps
+// 1.5x / 2x as spread: copper 0.1853 / 0.1854 (two cube reads per tap); a core of equirect taps
+// under a level-(k + 1) skirt weighted to GGX's tail: 0.23-0.36; a lod and blend weight from the
+// lobe's area (alpha^2-linear between the levels): 0.19-0.35.
+const vec3 kTapSpreadBump = vec3(0.1f, 0.0f, 0.0f);
+const vec3 kAcrossBump = vec3(0.0f, 0.15f, 0.0f);
 const int kMaxLobeTaps = 8;
 const float kLevelTaps = 5.0f;
 // lean: the lobe's axis is normalize(mix(N, R, lean)) (specularLean; 1 reads about R).
@@ -307,7 +343,14 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     vec3 inPlane = normalize(cross(across, R));
     vec3 axis = e.x * inPlane + e.y * across;
     float minorAlpha = sqrt(minor);
-    float spread = kLobeTapSpread * 2.0f * sqrt(max(major - minor, 0.0f));  // L angle, radians
+    float minorLod = prefilteredLod(sqrt(minorAlpha));
+    float bump = 4.0f * fract(minorLod) * (1.0f - fract(minorLod));
+    bool lowInterval = minorLod < 2.0f, midInterval = minorLod < 3.0f;
+    float spreadBump =
+        lowInterval ? kTapSpreadBump.x : (midInterval ? kTapSpreadBump.y : kTapSpreadBump.z);
+    float acrossBump = lowInterval ? kAcrossBump.x : (midInterval ? kAcrossBump.y : kAcrossBump.z);
+    float spread = (kLobeTapSpread + bump * spreadBump) * 2.0f *
+                   sqrt(max(major - minor, 0.0f));  // L angle, radians
     // Taps evenly over [-w, w] with the variance of two taps at +-spread (w^2 (n + 1) / (3 (n -
     // 1)) = spread^2), n enough that neighbours lie within one width (2 alpha) of the sharpest
     // lobe a tap reads, so an elongated lobe over a small light is a streak, not a row of dots.
@@ -330,7 +373,7 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     // 1.7486, cap 5 1.7513 (brushed_steel outdoor +0.0008, the rest <= 0.0001), cap 4 1.7539;
     // a global kMaxLobeTaps of 6 / 5 1.7582 / 1.7757 (brushed_steel studio 0.3946 / 0.4094).
     float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, minorAlpha);
-    float lod = prefilteredLod(sqrt(minorAlpha));
+    float lod = minorLod;
     float lodFraction = fract(lod);
     lod += lodFraction * (1.0f - lodFraction) *
            (lod < 2.0f ? kLevelBlendBend.x : (lod < 3.0f ? kLevelBlendBend.y : kLevelBlendBend.z));
@@ -365,9 +408,14 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
 #endif
     if (t > 0.0f) {
         float tanX = -tan(w);
+        vec3 offAxis = envDirection(across) * (bump * acrossBump * 2.0f * minorAlpha);
+        int paired = n - (n & 1);
         for (int i = 0; i < n; ++i) {
-            wide += textureLod(uPrefiltered, envR + tanX * envAxis, lod).rgb;
+            wide += textureLod(uPrefiltered,
+                               envR + tanX * envAxis + (i < paired ? offAxis : vec3(0.0f)), lod)
+                        .rgb;
             tanX = (tanX + tanStep) / (1.0f - tanX * tanStep);
+            offAxis = -offAxis;
         }
     }
     return mix(sharp, wide, t) / fn;
