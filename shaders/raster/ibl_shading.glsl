@@ -286,7 +286,13 @@ const vec3 kLevelBlendBend = vec3(-0.9f, 0.12f, 0.2f);
 // outdoor +0.0010). Reading the two levels at separate integer lods with the wider one's taps
 // 1.5x / 2x as spread: copper 0.1853 / 0.1854 (two cube reads per tap); a core of equirect taps
 // under a level-(k + 1) skirt weighted to GGX's tail: 0.23-0.36; a lod and blend weight from the
-// lobe's area (alpha^2-linear between the levels): 0.19-0.35.
+// lobe's area (alpha^2-linear between the levels): 0.19-0.35. As set (the whole table, from
+// total 1.4763): copper 0.1924/0.0483 -> 0.1834/0.0478, polished_gold 0.0721/0.0473 ->
+// 0.0687/0.0451, red_plastic 0.0427/0.0247 -> 0.0416/0.0255, car_paint 0.1244/0.0521 ->
+// 0.1246/0.0527, every other cell within 0.0001, furnace unchanged; total 1.4617. Two rows of
+// taps (each tap read at +-offset, twice the reads) measured copper 0.1625/0.0480 at across
+// 0.25, but the copper frame already costs 1-3% more CPU than red_plastic's (its sharp taps on
+// the rim, more taps), so no metal variant has reads to spare for it.
 const vec3 kTapSpreadBump = vec3(0.1f, 0.0f, 0.0f);
 const vec3 kAcrossBump = vec3(0.0f, 0.15f, 0.0f);
 const int kMaxLobeTaps = 8;
@@ -344,7 +350,12 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     vec3 axis = e.x * inPlane + e.y * across;
     float minorAlpha = sqrt(minor);
     float minorLod = prefilteredLod(sqrt(minorAlpha));
-    float bump = 4.0f * fract(minorLod) * (1.0f - fract(minorLod));
+    // Scaled by the material's share of the minor variance: where the pixel's footprint is most
+    // of the lobe (chrome, glass at one sample per pixel) its box is not GGX's shape to fill
+    // (relMAE of `pbrview render` 128x128 without supersampling: chrome studio/outdoor
+    // 0.133/0.106 -> 0.152/0.125 unscaled).
+    float bump = 4.0f * fract(minorLod) * (1.0f - fract(minorLod)) *
+                 saturate(alphaX * alphaY * q * q / max(minor, 1e-12f));
     bool lowInterval = minorLod < 2.0f, midInterval = minorLod < 3.0f;
     float spreadBump =
         lowInterval ? kTapSpreadBump.x : (midInterval ? kTapSpreadBump.y : kTapSpreadBump.z);
