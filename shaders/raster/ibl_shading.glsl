@@ -294,7 +294,15 @@ const vec3 kLevelBlendBend = vec3(-0.9f, 0.12f, 0.2f);
 // 0.25, but the copper frame already costs 1-3% more CPU than red_plastic's (its sharp taps on
 // the rim, more taps), so no metal variant has reads to spare for it.
 const vec3 kTapSpreadBump = vec3(0.1f, 0.0f, 0.0f);
+// Metals (PBR_NO_DIFFUSE: no diffuse lobe under the specular one) take a wider offset: what held
+// it at 0.15 was red_plastic's and car_paint's outdoor cells, and the only metal preset in
+// [2, 3) is copper: across .y 0.15/0.2/0.25/0.3/0.35 copper studio/outdoor 0.1834/0.0478,
+// 0.1786/0.0480, 0.1753/0.0485, 0.1754/0.0494, 0.1793/0.0508 (furnace 0.0008 throughout).
+#ifdef PBR_NO_DIFFUSE
+const vec3 kAcrossBump = vec3(0.0f, 0.25f, 0.0f);
+#else
 const vec3 kAcrossBump = vec3(0.0f, 0.15f, 0.0f);
+#endif
 const int kMaxLobeTaps = 8;
 const float kLevelTaps = 5.0f;
 // lean: the lobe's axis is normalize(mix(N, R, lean)) (specularLean; 1 reads about R).
