@@ -287,9 +287,15 @@ const vec3 kLevelBlendBend = vec3(-0.9f, 0.12f, 0.2f);
 // 1.5x / 2x as spread: copper 0.1853 / 0.1854 (two cube reads per tap); a core of equirect taps
 // under a level-(k + 1) skirt weighted to GGX's tail: 0.23-0.36; a lod and blend weight from the
 // lobe's area (alpha^2-linear between the levels): 0.19-0.35. As set (the whole table, from
-// total 1.4763): copper 0.1924/0.0483 -> 0.1834/0.0478, polished_gold 0.0721/0.0473 ->
-// 0.0687/0.0451, red_plastic 0.0427/0.0247 -> 0.0416/0.0255, car_paint 0.1244/0.0521 ->
-// 0.1246/0.0527, every other cell within 0.0001, furnace unchanged; total 1.4617. Two rows of
+// total 1.4763): copper 0.1924/0.0483 -> 0.1834/0.0478 (0.1753/0.0485 with the metals' offset
+// below), polished_gold 0.0721/0.0473 -> 0.0687/0.0451, red_plastic 0.0427/0.0247 ->
+// 0.0416/0.0255, car_paint 0.1244/0.0521 -> 0.1246/0.0527, every other cell within 0.0001,
+// furnace unchanged; total 1.4617 (1.4543 with the metals' offset). Cost: the red_plastic
+// 1280x720 frame's CPU time against main's shaders in one process (bench raster --frames-only
+// --sphere-only --baseline-shaders), 6 runs of 30 frames, ratio 0.994-1.010, median 1.003
+// (identical shaders measured 0.980-1.026 the same way); copper's frame (its metal variant,
+// 58-73 ms of CPU at load 6-7) against red_plastic's in the same process 1.002/1.021/1.025
+// before, 1.026/1.009/0.995 after (3 runs each). Two rows of
 // taps (each tap read at +-offset, twice the reads) measured copper 0.1625/0.0480 at across
 // 0.25, but the copper frame already costs 1-3% more CPU than red_plastic's (its sharp taps on
 // the rim, more taps), so no metal variant has reads to spare for it.
