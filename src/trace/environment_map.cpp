@@ -15,6 +15,25 @@ constexpr float kSideWeight = 0.125f;
 constexpr float kCentreWeight = 0.75f;
 constexpr double kPi = 3.14159265358979323846;
 
+// The CDF of n weights >= 0 (uniform where they sum to 0) as n + 1 nondecreasing values from
+// exactly 0 to exactly 1 (the prefix sums over their own total, in one summation order, so none
+// exceeds 1), and its guide: guide[k] is the interval that holds (k - 1) / n, one slot below
+// k / n, so that u * n rounded up across a slot boundary still starts at or below u's interval
+// (invertGuidedCdf only searches forward).
+void buildGuidedCdf(const double* weights, int n, double* cdf, uint32_t* guide) {
+    cdf[0] = 0.0;
+    for (int i = 0; i < n; ++i) cdf[i + 1] = cdf[i] + weights[i];
+    const double total = cdf[n];
+    for (int i = 1; i < n; ++i) cdf[i] = total > 0.0 ? cdf[i] / total : double(i) / double(n);
+    cdf[n] = 1.0;
+    int i = 0;
+    for (int k = 0; k < n; ++k) {
+        const double u = double(std::max(k - 1, 0)) / double(n);
+        while (i + 1 < n && cdf[i + 1] <= u) ++i;
+        guide[k] = uint32_t(i);
+    }
+}
+
 }  // namespace
 
 EnvironmentMap::EnvironmentMap(const Image& equirect)
@@ -82,55 +101,32 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
             total += w;
         }
     }
+    // The CDFs of the inversion (header): each row's conditional CDF over its columns, then the
+    // marginal over the rows' totals, all in double. A row (or the whole map) of weight 0 gets a
+    // uniform CDF that keeps the search in bounds; the density scale stays 0 for a black map.
+    const size_t cdfStride = size_t(width_) + 1;
+    columnCdf_.assign(cdfStride * size_t(height_), 0.0);
+    columnGuide_.assign(n, 0u);
+    std::vector<double> rowWeight(size_t(height_), 0.0);
+    for (int y = 0; y < height_; ++y) {
+        const double* w = &weight[size_t(y) * size_t(width_)];
+        for (int x = 0; x < width_; ++x) rowWeight[size_t(y)] += w[x];
+        buildGuidedCdf(w, width_, &columnCdf_[size_t(y) * cdfStride],
+                       &columnGuide_[size_t(y) * size_t(width_)]);
+    }
+    rowCdf_.assign(size_t(height_) + 1, 0.0);
+    rowGuide_.assign(size_t(height_), 0u);
+    buildGuidedCdf(rowWeight.data(), height_, rowCdf_.data(), rowGuide_.data());
     pdfUv_.assign(n, 0.0f);
-    std::vector<float> aliasProbability(n, 1.0f);
-    std::vector<uint32_t> alias(n);
-    for (size_t i = 0; i < n; ++i) alias[i] = uint32_t(i);
-    if (!(total > 0.0)) {
-        // A black map: sample() reports pdf 0, pdf() returns 0.
-        packAliasTable(aliasProbability, alias);
-        return;
-    }
-    // The texel's probability is w / total; per unit uv area it is that times W H.
-    for (size_t i = 0; i < n; ++i) pdfUv_[i] = float(weight[i] / total * double(n));
-    // Vose's alias table: scaled probabilities n p_i, split into small (< 1) and large.
-    std::vector<double> scaled(n);
-    std::vector<uint32_t> small, large;
-    for (size_t i = 0; i < n; ++i) {
-        scaled[i] = weight[i] / total * double(n);
-        (scaled[i] < 1.0 ? small : large).push_back(uint32_t(i));
-    }
-    while (!small.empty() && !large.empty()) {
-        uint32_t s = small.back();
-        small.pop_back();
-        uint32_t l = large.back();
-        aliasProbability[s] = float(scaled[s]);
-        alias[s] = l;
-        scaled[l] = (scaled[l] + scaled[s]) - 1.0;
-        if (scaled[l] < 1.0) {
-            large.pop_back();
-            small.push_back(l);
-        }
-    }
-    // Left-overs are 1 up to rounding.
-    for (uint32_t i : large) aliasProbability[i] = 1.0f;
-    for (uint32_t i : small) aliasProbability[i] = 1.0f;
-    packAliasTable(aliasProbability, alias);
-}
-
-void EnvironmentMap::packAliasTable(const std::vector<float>& probability,
-                                    const std::vector<uint32_t>& alias) {
-    auto texel = [this](uint32_t i) {
-        return (i % uint32_t(width_)) | ((i / uint32_t(width_)) << 16);
-    };
-    aliasTable_.resize(probability.size());
-    for (size_t i = 0; i < probability.size(); ++i) {
-        AliasEntry& e = aliasTable_[i];
-        e.probability = probability[i];
-        e.pdfUv[0] = pdfUv_[i];
-        e.pdfUv[1] = pdfUv_[alias[i]];
-        e.texel[0] = texel(uint32_t(i));
-        e.texel[1] = texel(alias[i]);
+    if (!(total > 0.0)) return;  // a black map: sample() reports pdf 0, pdf() returns 0
+    uvDensityScale_ = double(n);
+    // pdf() gives each texel the probability the inversion draws it with (its two intervals).
+    for (int y = 0; y < height_; ++y) {
+        const double rowWidth = rowCdf_[size_t(y) + 1] - rowCdf_[size_t(y)];
+        const double* cdf = &columnCdf_[size_t(y) * cdfStride];
+        for (int x = 0; x < width_; ++x)
+            pdfUv_[size_t(y) * size_t(width_) + size_t(x)] =
+                float(rowWidth * (cdf[x + 1] - cdf[x]) * uvDensityScale_);
     }
 }
 

@@ -10,9 +10,19 @@
 // texel x sin(theta at the texel centre), so that the uv density follows L sin(theta), i.e. the
 // radiance per solid angle. The mean of the bilinear interpolant over a texel is the separable
 // filter (1/8, 3/4, 1/8) of the texel and its neighbours; it is > 0 wherever the interpolated
-// radiance is, so light sampling alone is unbiased. The discrete texel choice is drawn in O(1)
-// with Walker's alias method (Vose 1991), then the position inside the texel uniformly.
-// Density per solid angle: pdf = pdf_uv / (2 pi^2 sin(theta)) (equirectSolidAngleDensity).
+// radiance is, so light sampling alone is unbiased. One 2D point draws a direction by inverting
+// two CDFs (pbrt-v4 PiecewiseConstant2D::Sample): its y picks the row from the marginal CDF, its x
+// the column from that row's conditional CDF, and each coordinate's offset inside the interval it
+// fell in is the position inside the texel. The inversion is monotone in each coordinate, so the
+// stratification of the sampler's 2D points carries over to the directions (Walker's alias
+// method, used before, scrambled the texel choice and took four numbers). Each inversion starts
+// from a guide table (Chen and Asau 1974, "indexed search"): guide[k] is the interval that holds
+// (k - 1) / G, so the forward search walks about one interval. The CDFs are doubles: near the end
+// of a float CDF (values ~1, spacing 6e-8) a dim texel's interval would round to nothing and never
+// be drawn although its density is > 0.
+// Density per solid angle: pdf = pdf_uv / (2 pi^2 sin(theta)) (equirectSolidAngleDensity); the
+// texel's pdf_uv is W H times the product of its two CDF intervals, the probability the
+// inversion gives it.
 //
 // Directions map to uv with the rasterizer's equirectUvFromDirection (equirect.glsl).
 //
@@ -57,12 +67,12 @@ class EnvironmentMap {
     glm::vec3 lookup(glm::vec3 direction) const;
     glm::vec3 lookupUv(glm::vec2 uv) const;
 
-    // Draws a direction with the density above from a 32-bit random integer (texel choice) and
-    // three uniforms in [0, 1) (alias test, position in the texel).
-    EnvironmentSample sample(uint32_t bits, float uAlias, float uX, float uY) const;
+    // Draws a direction with the density above from a point of [0, 1)^2 (x: the column and the
+    // position across it, y: the row and the position down it).
+    EnvironmentSample sample(glm::vec2 u) const;
     // sample() without the radiance lookup, for callers that may discard the direction first
     // (below the surface, occluded): sample() = sampleDirection() + lookupUv(uv) where pdf > 0.
-    EnvironmentSample sampleDirection(uint32_t bits, float uAlias, float uX, float uY) const;
+    EnvironmentSample sampleDirection(glm::vec2 u) const;
     float pdf(glm::vec3 direction) const;
     // lookup() and pdf() of one direction at once (one equirect mapping).
     EnvironmentLookup lookupWithPdf(glm::vec3 direction) const;
@@ -74,17 +84,16 @@ class EnvironmentMap {
     int height_;
     std::vector<glm::vec3> texels_;  // (W + 1) x (H + 1), padded for lookupUv (constructor)
     std::vector<float> pdfUv_;       // per texel: density per unit uv area
-    // Walker's alias table as sample() reads it, packed so that one draw touches one entry
-    // (one cache line, where separate probability, alias and density arrays cost three misses): the
-    // texel's own and its alias's density and position (x | y << 16; sides are at most
-    // kMaxImageSide = 16384).
-    struct AliasEntry {
-        float probability;
-        float pdfUv[2];
-        uint32_t texel[2];
-    };
-    std::vector<AliasEntry> aliasTable_;
-    void packAliasTable(const std::vector<float>& probability, const std::vector<uint32_t>& alias);
+    // The inversion's tables (the header's note): the marginal CDF over rows (H + 1 values, 0 to
+    // 1) and its guide (H entries), each row's conditional CDF (W + 1 values per row) and guide (W
+    // entries per row).
+    std::vector<double> rowCdf_;
+    std::vector<uint32_t> rowGuide_;
+    std::vector<double> columnCdf_;
+    std::vector<uint32_t> columnGuide_;
+    // W H, the texel count that turns a probability into a density per unit uv area; 0 for a
+    // black map, whose tables are uniform only so that sampling stays in bounds.
+    double uvDensityScale_ = 0.0;
 
     // sampleDirection's angles without sin/cos calls: a texel's centre angles from these tables,
     // turned by the small offset inside the texel (smallAngleSinCos). Only where the offsets stay
@@ -152,36 +161,53 @@ inline glm::vec3 EnvironmentMap::lookup(glm::vec3 direction) const {
     return lookupUv(shading::equirectUvFromDirection(direction));
 }
 
-inline EnvironmentSample EnvironmentMap::sample(uint32_t bits, float uAlias, float uX,
-                                                float uY) const {
-    EnvironmentSample s = sampleDirection(bits, uAlias, uX, uY);
+inline EnvironmentSample EnvironmentMap::sample(glm::vec2 u) const {
+    EnvironmentSample s = sampleDirection(u);
     if (s.pdf > 0.0f) s.radiance = lookupUv(s.uv);
     return s;
 }
 
-inline EnvironmentSample EnvironmentMap::sampleDirection(uint32_t bits, float uAlias, float uX,
-                                                         float uY) const {
+// The interval i of the CDF `cdf` (n + 1 nondecreasing values from 0 to 1) with
+// cdf[i] <= u < cdf[i + 1], from its guide table, and u's offset in it ([0, 1)) and its width.
+// Intervals of width 0 are never returned: u >= cdf[i] = cdf[i + 1] walks on.
+struct CdfInterval {
+    int index;
+    float offset;
+    double width;
+};
+inline CdfInterval invertGuidedCdf(const double* cdf, const uint32_t* guide, int n, float u) {
+    const double ud = double(u);
+    int i = int(guide[std::min(int(u * float(n)), n - 1)]);
+    while (cdf[i + 1] <= ud) ++i;
+    const double width = cdf[i + 1] - cdf[i];
+    // The largest float below 1: the quotient may round up to 1 for u just below cdf[i + 1].
+    const float offset = std::min(float((ud - cdf[i]) / width), 0.99999994f);
+    return CdfInterval{i, offset, width};
+}
+
+inline EnvironmentSample EnvironmentMap::sampleDirection(glm::vec2 u) const {
     EnvironmentSample s;
-    const uint32_t n = uint32_t(aliasTable_.size());
-    const AliasEntry& entry = aliasTable_[(uint64_t(bits) * n) >> 32];
-    const int pick = uAlias >= entry.probability ? 1 : 0;
-    float pdfUv = entry.pdfUv[pick];
-    int x = int(entry.texel[pick] & 0xFFFFu);
-    int y = int(entry.texel[pick] >> 16);
+    const CdfInterval row = invertGuidedCdf(rowCdf_.data(), rowGuide_.data(), height_, u.y);
+    const size_t y = size_t(row.index);
+    const CdfInterval column = invertGuidedCdf(&columnCdf_[y * (size_t(width_) + 1)],
+                                               &columnGuide_[y * size_t(width_)], width_, u.x);
+    const size_t x = size_t(column.index);
+    const float uX = column.offset, uY = row.offset;
+    float pdfUv = float(row.width * column.width * uvDensityScale_);
     glm::vec2 uv((float(x) + uX) / float(width_), (float(y) + uY) / float(height_));
     float jacobian;
     if (angleTables_) {
         // theta = theta_centre + e and phi = phi_centre + d with |e| <= pi / (2 H) and
         // |d| <= pi / W: the angle-sum identities on the centre's tabled sin and cos. The same
         // direction as equirectDirectionFromUv(uv) to a few ulps (EnvironmentMap test).
-        const glm::vec2 row = rowAngles_[size_t(y)];
-        const glm::vec2 column = columnAngles_[size_t(x)];
+        const glm::vec2 rowAngles = rowAngles_[y];
+        const glm::vec2 columnAngles = columnAngles_[x];
         const glm::vec2 e = smallAngleSinCos((uY - 0.5f) * (shading::PI / float(height_)));
         const glm::vec2 d = smallAngleSinCos((uX - 0.5f) * (shading::TWO_PI / float(width_)));
-        float sinTheta = row.x * e.y + row.y * e.x;
-        float cosTheta = row.y * e.y - row.x * e.x;
-        float sinPhi = column.x * d.y + column.y * d.x;
-        float cosPhi = column.y * d.y - column.x * d.x;
+        float sinTheta = rowAngles.x * e.y + rowAngles.y * e.x;
+        float cosTheta = rowAngles.y * e.y - rowAngles.x * e.x;
+        float sinPhi = columnAngles.x * d.y + columnAngles.y * d.x;
+        float cosPhi = columnAngles.y * d.y - columnAngles.x * d.x;
         s.direction = shading::equirectDirectionFromAngles(sinTheta, cosTheta, sinPhi, cosPhi);
         jacobian = shading::equirectSolidAngleDensityFromSin(sinTheta);
     } else {

@@ -131,10 +131,9 @@ struct PathIntegrator {
 
             // Next-event estimation: one environment sample, shadow-tested.
             if (strategy != Strategy::BsdfOnly) {
-                PathSampler::BitsAndFloat choice = sampler.nextBitsAndFloat();
-                glm::vec2 position = sampler.next2D();
-                EnvironmentSample ls =
-                    environment.map->sampleDirection(choice.bits, choice.u, position.x, position.y);
+                // One 2D point: the map's CDF inversion takes the texel and the position in it
+                // from its two coordinates (environment_map.h).
+                EnvironmentSample ls = environment.map->sampleDirection(sampler.next2D());
                 if (ls.pdf > 0.0f) {
                     glm::vec3 wiWorld = environment.toWorld(ls.direction);
                     glm::vec3 wi = frame.toLocal(wiWorld);

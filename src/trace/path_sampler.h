@@ -145,7 +145,7 @@ inline float reversedToFloat(uint32_t x) {
 // sample; a pass of one sample per pixel costs what it did without the table).
 class PixelSeeds {
   public:
-    // QMC for the first kQmcRequests requests (camera position, then per bounce two 2D for the
+    // QMC for the first kQmcRequests requests (camera position, then per bounce one 2D for the
     // environment sample and one 2D for the lobe and direction, with one 1D more for the lobe on
     // transmissive materials, ...).
     static constexpr uint32_t kQmcRequests = 12;

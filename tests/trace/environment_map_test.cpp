@@ -26,8 +26,7 @@ TEST(EnvironmentMap, DensityIsNormalisedAndConsistent) {
         pdfIntegral += double(map.pdf(d)) * 4.0 * double(shading::PI);
         uniformIntegral += l;
         uniformSq += l * l;
-        trace::EnvironmentSample s =
-            map.sample(rng.nextUint(), rng.nextFloat(), rng.nextFloat(), rng.nextFloat());
+        trace::EnvironmentSample s = map.sample(glm::vec2(rng.nextFloat(), rng.nextFloat()));
         ASSERT_GT(s.pdf, 0.0f);
         double e = double(shading::luminance(s.radiance)) / double(s.pdf);
         sampledIntegral += e;
@@ -70,8 +69,7 @@ TEST(EnvironmentMap, SampledDirectionIsTheDirectionOfItsUv) {
         double maxError = 0.0, maxLength = 0.0;
         int mismatches = 0, count = 0;
         for (int i = 0; i < 100000; ++i) {
-            trace::EnvironmentSample s =
-                map.sample(rng.nextUint(), rng.nextFloat(), rng.nextFloat(), rng.nextFloat());
+            trace::EnvironmentSample s = map.sample(glm::vec2(rng.nextFloat(), rng.nextFloat()));
             if (!(s.pdf > 0.0f)) continue;
             ++count;
             glm::vec3 expected = shading::equirectDirectionFromUv(s.uv);
@@ -92,9 +90,54 @@ TEST(EnvironmentMap, SampledDirectionIsTheDirectionOfItsUv) {
     }
 }
 
+// The CDF inversion (environment_map.h): monotone in each coordinate of the 2D point (the
+// sampler's stratification carries over), never draws a texel of weight 0, and keeps a density
+// > 0 for a texel 1e-12 as bright as the rest, whose interval a float CDF ending near 1 (spacing
+// 6e-8) would round to nothing.
+TEST(EnvironmentMap, CdfInversionIsMonotoneAndSkipsBlackTexels) {
+    const int w = 16, h = 8;
+    Image img(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            // Columns 0-3 black: the (1/8, 3/4, 1/8) filter leaves columns 1 and 2 at weight 0.
+            float value = x < 4 ? 0.0f : 1.0f + float((x * 5 + y * 3) % 7);
+            if (y >= h - 3) value *= 1e-12f;  // the filter reaches one row: rows 6, 7 stay dim
+            img.at(x, y) = glm::vec4(value, value, value, 1.0f);
+        }
+    trace::EnvironmentMap map(img);
+    const int grid = 512;
+    int blackDraws = 0, monotoneBreaks = 0, lastRowDraws = 0;
+    for (int j = 0; j < grid; ++j) {
+        float previousU = -1.0f;
+        for (int i = 0; i < grid; ++i) {
+            glm::vec2 u((float(i) + 0.5f) / float(grid), (float(j) + 0.5f) / float(grid));
+            trace::EnvironmentSample s = map.sample(u);
+            ASSERT_GT(s.pdf, 0.0f);
+            int x = int(s.uv.x * float(w));
+            if (x == 1 || x == 2) ++blackDraws;
+            if (s.uv.x < previousU) ++monotoneBreaks;
+            previousU = s.uv.x;
+            if (int(s.uv.y * float(h)) == h - 1) ++lastRowDraws;
+        }
+    }
+    EXPECT_EQ(blackDraws, 0);
+    EXPECT_EQ(monotoneBreaks, 0);
+    // The dim row's probability is ~1e-13: no grid point lands there, but its density is > 0.
+    EXPECT_EQ(lastRowDraws, 0);
+    glm::vec3 dim = shading::equirectDirectionFromUv(glm::vec2(8.5f / float(w), 7.5f / float(h)));
+    EXPECT_GT(map.pdf(dim), 0.0f);
+    // Along y at a fixed x the row (and v) never decreases either.
+    float previousV = -1.0f;
+    for (int j = 0; j < grid; ++j) {
+        trace::EnvironmentSample s = map.sample(glm::vec2(0.7f, (float(j) + 0.5f) / float(grid)));
+        EXPECT_GE(s.uv.y, previousV);
+        previousV = s.uv.y;
+    }
+}
+
 TEST(EnvironmentMap, BlackMapHasNoSamples) {
     trace::EnvironmentMap map(constantEnvironment(0.0f));
-    trace::EnvironmentSample s = map.sample(123u, 0.5f, 0.5f, 0.5f);
+    trace::EnvironmentSample s = map.sample(glm::vec2(0.5f, 0.5f));
     EXPECT_EQ(s.pdf, 0.0f);
     EXPECT_EQ(map.pdf(glm::vec3(0, 1, 0)), 0.0f);
 }
