@@ -56,6 +56,13 @@ struct BsdfParams {
     float msRoughness;  // perceptual roughness of the isotropic GGX used for the E tables
     float msEavgLoss;  // 1 - E_avg of that GGX
     vec3 msFresnel;  // F_ms
+    // Material-only parts of the per-vertex terms (makeBsdfVertex, the Kulla-Conty lobe), computed
+    // here once rather than at every path vertex; the path tracer reads them, the rasterizer
+    // uploads none of them (it calls neither).
+    MsTableRow msRow;  // the energy table's rows about msRoughness
+    float diffuseStrategyAlbedo;  // the diffuse strategy's albedo estimate without the F_ms part
+    float msStrategyAlbedo;  // specularWeight luminance(F_ms): that part per unit 1 - E(NoV)
+    float specularF0Luminance;  // luminance(Cspec0)
 };
 
 // Probabilities of choosing each sampling strategy for a given wo; they sum to 1.
@@ -118,6 +125,12 @@ FN BsdfParams makeBsdfParams(Material material, bool energyCompensation) {
         p.transmissionWeight = 0.0f;
         p.msFresnel = vec3(0.0f);
     }
+    p.msRow = msTableRow(p.msRoughness);
+    // Estimated albedo of each strategy's lobes (lobeProbabilitiesWithLoss); the sheen albedo is
+    // below 0.25 (lobe_sheen).
+    p.diffuseStrategyAlbedo = luminance(p.diffuseColor) + 0.25f * luminance(p.sheenColor);
+    p.msStrategyAlbedo = energyCompensation ? p.specularWeight * luminance(p.msFresnel) : 0.0f;
+    p.specularF0Luminance = luminance(p.specularF0);
     return p;
 }
 
@@ -148,10 +161,13 @@ FN LobeProbabilities lobeProbabilitiesWithLoss(BsdfParams p, vec3 wo, float msLo
         return w;
     }
     float NoV = wo.z;
-    // Estimated albedo of each strategy's lobes; the sheen albedo is below 0.25 (lobe_sheen).
-    float diffuse = luminance(p.diffuseColor) + 0.25f * luminance(p.sheenColor);
-    if (p.energyCompensation) diffuse += p.specularWeight * luminance(p.msFresnel) * msLossV;
-    float specular = p.specularWeight * luminance(F_Schlick(p.specularF0, NoV));
+    // Estimated albedo of each strategy's lobes (their material parts from makeBsdfParams).
+    float diffuse = p.diffuseStrategyAlbedo;
+    if (p.energyCompensation) diffuse += p.msStrategyAlbedo * msLossV;
+    // luminance(F_Schlick(Cspec0, NoV)) by the linearity of both (the luminance weights sum to 1):
+    // one lerp instead of three. A strategy weight only needs to be positive where its lobe is, so
+    // its last bits do not matter to the estimator.
+    float specular = p.specularWeight * F_Schlick(p.specularF0Luminance, NoV);
     float clearcoat = p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV);
     float transmission = p.transmissionWeight;
     float total = diffuse + specular + clearcoat + transmission;
@@ -173,7 +189,7 @@ FN BsdfVertex makeBsdfVertex(BsdfParams p, vec3 wo) {
     v.msLossV = 0.0f;
     // The Lambert model has no Kulla-Conty lobe (its msFresnel is 0).
     if (p.energyCompensation && p.model != MATERIAL_MODEL_LAMBERT)
-        v.msLossV = ggxEnergyLoss(wo.z, p.msRoughness);
+        v.msLossV = ggxEnergyLossRow(wo.z, p.msRow);
     v.lobes = lobeProbabilitiesWithLoss(p, wo, v.msLossV);
     return v;
 }
@@ -197,7 +213,7 @@ FN vec3 evalBsdfReflectionHalfVector(BsdfParams p, BsdfVertex v, vec3 wi, vec3 m
     vec3 specular = evalSpecularGGXWithD(wo, wi, D, p.specularF0, p.alphaX, p.alphaY);
     if (p.energyCompensation)
         specular +=
-            p.msFresnel * evalMultipleScatterWithLoss(v.msLossV, NoL, p.msRoughness, p.msEavgLoss);
+            p.msFresnel * evalMultipleScatterWithLossRow(v.msLossV, NoL, p.msRow, p.msEavgLoss);
     base += p.specularWeight * specular;
     if (p.transmissionWeight > 0.0f)
         base += vec3(p.transmissionWeight * evalDielectric(wo, wi, p.eta, p.alphaX, p.alphaY));

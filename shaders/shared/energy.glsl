@@ -46,22 +46,40 @@ FN float ggxSingleScatterAlbedo(float NoV, float alpha, int sampleCount) {
 FN float msTableMu(int i) { return (float(i) + 0.5f) / float(MS_TABLE_SIZE); }
 FN float msTableRoughness(int j) { return float(j) / float(MS_TABLE_SIZE - 1); }
 
+// The roughness half of the table's bilinear lookup: the two rows about a perceptual roughness
+// and the weight of the upper one. It depends on the material alone, so makeBsdfParams computes
+// it once (BsdfParams.msRow) for the lookups of every path vertex.
+struct MsTableRow {
+    int y0;
+    int y1;
+    float ty;
+};
+
+FN MsTableRow msTableRow(float perceptualRoughness) {
+    MsTableRow row;
+    float fy = saturate(perceptualRoughness) * float(MS_TABLE_SIZE - 1);
+    // fy is >= 0 here, where int() (truncation) is floor: libm's floorf is a call without SSE4.1.
+    row.y0 = int(fy);
+    row.y1 = min(row.y0 + 1, MS_TABLE_SIZE - 1);
+    row.ty = fy - float(row.y0);
+    return row;
+}
+
 // Bilinear lookup with clamp-to-edge, written out so that C++ and GLSL interpolate identically.
-FN vec2 msTableLookup(float mu, float perceptualRoughness) {
+FN vec2 msTableLookupRow(float mu, MsTableRow row) {
     float last = float(MS_TABLE_SIZE - 1);
     float fx = clamp(saturate(mu) * float(MS_TABLE_SIZE) - 0.5f, 0.0f, last);
-    float fy = saturate(perceptualRoughness) * last;
-    // fx and fy are >= 0 here, where int() (truncation) is floor: libm's floorf is a call
-    // without SSE4.1 (two per lookup on the path tracer's hot path); the same bits.
+    // fx >= 0: truncation is floor (as in msTableRow).
     int x0 = int(fx);
-    int y0 = int(fy);
     int x1 = min(x0 + 1, MS_TABLE_SIZE - 1);
-    int y1 = min(y0 + 1, MS_TABLE_SIZE - 1);
     float tx = fx - float(x0);
-    float ty = fy - float(y0);
-    vec2 bottom = mix(msTableTexel(x0, y0), msTableTexel(x1, y0), tx);
-    vec2 top = mix(msTableTexel(x0, y1), msTableTexel(x1, y1), tx);
-    return mix(bottom, top, ty);
+    vec2 bottom = mix(msTableTexel(x0, row.y0), msTableTexel(x1, row.y0), tx);
+    vec2 top = mix(msTableTexel(x0, row.y1), msTableTexel(x1, row.y1), tx);
+    return mix(bottom, top, row.ty);
+}
+
+FN vec2 msTableLookup(float mu, float perceptualRoughness) {
+    return msTableLookupRow(mu, msTableRow(perceptualRoughness));
 }
 
 FN float ggxEss(float mu, float perceptualRoughness) {
@@ -82,17 +100,26 @@ FN vec3 multipleScatterFresnel(vec3 f0, float eavgLoss) {
 }
 
 // 1 - E(mu): the energy single scattering loses at mu, floored at 0 (the table is an estimate).
-FN float ggxEnergyLoss(float mu, float perceptualRoughness) {
-    return max(msTableLookup(mu, perceptualRoughness).x, 0.0f);
+FN float ggxEnergyLossRow(float mu, MsTableRow row) {
+    return max(msTableLookupRow(mu, row).x, 0.0f);
 }
 
-// evalMultipleScatter with the wo side's loss already known (it depends on wo alone, so a path
-// tracer computes it once per vertex rather than once per wi).
-FN float evalMultipleScatterWithLoss(float lossV, float NoL, float perceptualRoughness,
-                                     float eavgLoss) {
-    float lossL = ggxEnergyLoss(NoL, perceptualRoughness);
+FN float ggxEnergyLoss(float mu, float perceptualRoughness) {
+    return ggxEnergyLossRow(mu, msTableRow(perceptualRoughness));
+}
+
+// evalMultipleScatter with the wo side's loss and the roughness's table row already known (they
+// depend on wo and the material alone, so a path tracer computes them once per vertex and once
+// per render rather than once per wi).
+FN float evalMultipleScatterWithLossRow(float lossV, float NoL, MsTableRow row, float eavgLoss) {
+    float lossL = ggxEnergyLossRow(NoL, row);
     // 1 - E_avg -> 0 only where both losses do too (a mirror); the floor keeps 0 / 0 away.
     return lossV * lossL / (PI * max(eavgLoss, 1e-6f));
+}
+
+FN float evalMultipleScatterWithLoss(float lossV, float NoL, float perceptualRoughness,
+                                     float eavgLoss) {
+    return evalMultipleScatterWithLossRow(lossV, NoL, msTableRow(perceptualRoughness), eavgLoss);
 }
 
 // The reciprocal multiple-scattering lobe without its colour F_ms (eavgLoss = 1 - E_avg).

@@ -60,7 +60,13 @@ const char* const kBsdfParamFields[] = {"model",
                                         "energyCompensation",
                                         "msRoughness",
                                         "msEavgLoss",
-                                        "msFresnel"};
+                                        "msFresnel",
+                                        "msRow.y0",
+                                        "msRow.y1",
+                                        "msRow.ty",
+                                        "diffuseStrategyAlbedo",
+                                        "msStrategyAlbedo",
+                                        "specularF0Luminance"};
 
 void setBsdfParams(const gl::Program& program, const shading::BsdfParams& p) {
     program.set("uParams.model", p.model);
@@ -81,6 +87,14 @@ void setBsdfParams(const gl::Program& program, const shading::BsdfParams& p) {
     program.set("uParams.msRoughness", p.msRoughness);
     program.set("uParams.msEavgLoss", p.msEavgLoss);
     program.set("uParams.msFresnel", p.msFresnel);
+    // The path tracer's per-material terms (bsdf.glsl): the shading reads none of them, but the
+    // struct it passes whole keeps them active uniforms.
+    program.set("uParams.msRow.y0", p.msRow.y0);
+    program.set("uParams.msRow.y1", p.msRow.y1);
+    program.set("uParams.msRow.ty", p.msRow.ty);
+    program.set("uParams.diffuseStrategyAlbedo", p.diffuseStrategyAlbedo);
+    program.set("uParams.msStrategyAlbedo", p.msStrategyAlbedo);
+    program.set("uParams.specularF0Luminance", p.specularF0Luminance);
 }
 
 // A BsdfParams field that the shader reads but setBsdfParams does not upload would read 0: fail
