@@ -16,6 +16,7 @@
 #include "cli/bench.h"
 #include "core/error.h"
 #include "core/lap_clock.h"
+#include "core/material_io.h"
 #include "core/paths.h"
 #include "core/scene.h"
 #include "ibl/environment_maps.h"
@@ -50,6 +51,9 @@ struct BenchOptions {
     // --baseline-shaders DIR: a fourth frame row, the default sphere shaded by DIR/shaders.
     std::string baselineShaders;
     bool sphereOnly = false;  // --sphere-only: no mesh rows (the sphere and the baseline's)
+    // --material: the preset (or .json) every frame row draws, instead of the default scene's;
+    // a material's own shading variant (e.g. the anisotropic lobe) timed against the others.
+    std::string material;
 };
 
 // The 1-minute load average: the figures below are wall times on a shared machine.
@@ -187,6 +191,7 @@ void run(const BenchOptions& o) {
     double firstMedian = coldStarts ? coldStartMs(o, first, kNoCaches) : 0.0;
 
     Scene scene = defaultScene();
+    if (!o.material.empty()) scene.material = loadMaterial(o.material);
     // The issue times the precompute on a 1k x 512 map; the shipped maps are 512 x 256, so the
     // studio map is enlarged 2x by pixel replication (same content, the size that is timed).
     Image shipped = loadEnvironment(scene.environment);
@@ -373,6 +378,9 @@ void setup(CLI::App& bench) {
                   "only the 1280x720 frame rows (one untimed bake, no cold start)");
     cmd->add_flag("--sphere-only", options->sphereOnly,
                   "only the default sphere's frame row (and the baseline's): no mesh rows");
+    cmd->add_option("--material", options->material,
+                    "material preset name or .json file every frame row draws (default: the "
+                    "default scene's, red_plastic)");
     cmd->add_option("--baseline-shaders", options->baselineShaders,
                     "a data folder (a checkout: DIR/shaders) whose shaders draw the default sphere "
                     "in a fourth frame row, interleaved with the others: a shader change against "
