@@ -392,18 +392,20 @@ vec3 footprintLobeRadiance(vec3 d, float alpha, vec3 ddx, vec3 ddy) {
 // The anisotropic GGX lobe (PBR_ANISOTROPIC: the renderer's variant for alphaX != alphaY) read as
 // its own distribution of reflected directions: visible normals (Heitz 2018, shared warp.glsl)
 // reflected about the view, at kAnisoLobeTaps points of the VNDF's unit disk on the line through
-// its centre along the stretched T axis (the lobe's long axis), each at the centre of a strip of
-// equal disk area, |p| = kAnisoStrip (the strips' area fractions (i + 0.5) / n), so the taps are
-// equally weighted and follow the lobe's heavy GGX tail. Each tap reads a round lobe of the
-// solid angle its share covers (Colbert & Krivanek 2007, GPU Gems 3 ch. 20, filtered importance
-// sampling): 4 pi alpha^2 = kAnisoTapScale^2 / (n pdf(L)), pdf(L) = G1(V) D(m) / (4 NoV), plus the
-// pixel's footprint as footprintLobeRadiance. The elliptical read of reflectedLobeRadiance (taps
-// evenly spread over the major axis of the small-slope covariance) made the key light of studio
-// a round spot where the tracer draws a streak along T: brushed_steel relMAE studio/outdoor
-// 0.3883/0.0821. Measured (studio/outdoor, furnace unchanged at 0.0057; taps n / scale): 4 / 1.2
-// 0.399/0.083, 6 / 1 0.278/0.061, 8 / 0.9 0.246/0.057, 8 / 1 0.241/0.055, 8 / 1.1 0.242/0.056,
-// 8 / 1.4 0.280/0.069, 12 / 1.2 0.208/0.053, 16 / 1.4 0.202/0.054; 16 taps on a 16 x 2 grid
-// 0.197/0.042, 256 on 8 x 32 (radius x azimuth) 0.135/0.039, a 2 x 8 polar grid 0.380/0.093.
+// its centre along the stretched T axis (the lobe's long axis), at the Gauss nodes of the disk's
+// chord-length marginal with their weights (kAnisoNode, anisotropicWeight; until the comment below,
+// the centres of n strips of equal disk area, equally weighted), so that the taps follow the
+// lobe's heavy GGX tail. Each tap reads a round lobe of the solid angle its share covers
+// (Colbert & Krivanek 2007, GPU Gems 3 ch. 20, filtered importance sampling): 4 pi alpha^2 =
+// kAnisoTapScale^2 w / pdf(L) (w = 1 / n for the strips), pdf(L) = G1(V) D(m) / (4 NoV), plus
+// the pixel's footprint as footprintLobeRadiance. The elliptical read of reflectedLobeRadiance
+// (taps evenly spread over the major axis of the small-slope covariance) made the key light of
+// studio a round spot where the tracer draws a streak along T: brushed_steel relMAE
+// studio/outdoor 0.3883/0.0821. Equal-area strips measured (studio/outdoor, furnace unchanged
+// at 0.0057; taps n / scale): 4 / 1.2 0.399/0.083, 6 / 1 0.278/0.061, 8 / 0.9 0.246/0.057,
+// 8 / 1 0.241/0.055, 8 / 1.1 0.242/0.056, 8 / 1.4 0.280/0.069, 12 / 1.2 0.208/0.053, 16 / 1.4
+// 0.202/0.054; 16 taps on a 16 x 2 grid 0.197/0.042, 256 on 8 x 32 (radius x azimuth)
+// 0.135/0.039, a 2 x 8 polar grid 0.380/0.093.
 // Weighting each tap by G2 / G1 (the VNDF estimator's weight) measured 0.243/0.058: the split
 // sum's DFG already holds the masking. kAnisoProjectedWeight re-measured with this read: 0.15
 // 0.242/0.057 (furnace 0.0072), 0.5 0.241/0.054 (0.0087). Cost (1280x720 `bench raster` frame
@@ -426,17 +428,61 @@ const float kAnisoTapScale = 1.0f;
 // measured below, against 109 for the line alone, for -0.010/-0.007; 0-0.7 keeps it at the
 // line alone.
 const vec2 kAnisoLineFade = vec2(0.0f, 0.7f);
-const float kAnisoStrip[4] = float[4](0.09833f, 0.29904f, 0.51458f, 0.77339f);
-// Tap i's reflected direction (world) and round-lobe alpha; alpha 0 where it falls below the
-// horizon.
-vec4 anisotropicTap(GgxVndfFrame frame, vec2 along, int i, vec3 wo, vec3 N, vec3 T, vec3 B,
-                    float alphaX, float alphaY, float alphaScale2, float pixel2) {
-    const int halfTaps = kAnisoLobeTaps / 2;
-    float a = i < halfTaps ? -kAnisoStrip[i] : kAnisoStrip[i - halfTaps];
-    vec3 m = ggxVndfNormalFromDisk(frame, a * along.x, a * along.y, alphaX, alphaY);
+// Where the line's error lies (brushed_steel, studio; the shared VNDF read by brute force in
+// this function, against the committed reference): the full 2D disk, K x K taps on a polar
+// grid, each reading the source equirect at its share's footprint (x 1.4), measured
+// 0.213 (64 taps) / 0.115 (256) / 0.046 (1024) / 0.034 (4096): the VNDF geometry, the tangent
+// frame and the split sum's DFG weight (all taps weighted 1) are right, and the error is how
+// few round kernels rebuild a lobe 3.6 times longer than wide. Two errors of the line stand out
+// in a 4x4-binned luminance map of raster and reference:
+// - The far tail: the equal-area strips put the outermost tap at |p| 0.773 of the disk, so the
+//   strip [0.64, 1] (grazing normals, L far along T) lands there; the reference's bright patch
+//   near the top of the sphere (a light seen through that tail) was missing. The taps are now
+//   the Gauss-Chebyshev (second kind) nodes of the disk's chord-length marginal sqrt(1 - x^2):
+//   x_k = cos(k pi / (n + 1)), weights 2 / (n + 1) sin^2(k pi / (n + 1)) (Abramowitz & Stegun
+//   25.4.40), reaching 0.940 with weight 0.026; each tap's footprint share is its weight:
+//   4 pi alpha^2 = w_k / pdf(L). studio/outdoor 0.2411/0.0554 -> 0.2365/0.0539; node spread x
+//   0.9 / 0.95 (weights sin^2) 0.261/0.057, 0.248/0.053; weights sin^1.5 / sin^2.5 at x 1:
+//   0.254/0.061, 0.253/0.056; n 6 / 12 (with the sharpening below) 0.293/0.049, 0.204/0.052.
+// - Across the streak: a line of round kernels gives, across it, each kernel's marginal along
+//   the line: for GGX, (1 + y^2 / 2a^2)^-3/2, tails y^-3, where the lobe's cross-section at
+//   its centre is (1 + y^2 / 2 sigma^2)^-2, tails y^-4 (the bivariate Student t of GGX, nu = 2):
+//   1.5x too heavy at 3 sigma, 2.2x at 5. The map showed it: the rows 3-4 bins below the key
+//   light's streak 2.5-3x too bright (36/17 against 14/5). Wider kernels across (each tap's
+//   alpha from its chord's image) made it worse (0.251/0.050 at half the chord's spread), and 2
+//   rows across per node too (8 x 2: 0.247/0.047). What helped is a lighter-tailed kernel, each
+//   tap's read sharpened by the next level's, (1 + c) L(lod) - c L(lod + kAnisoSharpenLod),
+//   kAnisoSharpen c (a uniform environment reads the same at both levels, so the furnace is
+//   unchanged). Scan (studio/outdoor; c, lod step): 0.1, 0.7: 0.2246/0.0488; 0.1, 1.3:
+//   0.2182/0.0453; 0.12, 0.8 / 1 / 1.2: 0.2210/0.0473, 0.2184/0.0458, 0.2172/0.0456; 0.15, 1:
+//   0.2167/0.0460; 0.15, 2: 0.2280/0.0592; 0.18, 0.8 / 1 / 1.2: 0.2176/0.0470, 0.2161/0.0470,
+//   0.2171/0.0496; 0.2, 0.7: 0.2191/0.0478; 0.3, 1: 0.2268/0.0591; 0.3, 2: 0.2715/0.1055.
+//   A fifth of each tap from the source equirect's box-filtered footprint (no tails) on top of
+//   it measured 0.2037/0.0484, for a third read per tap; not taken. The sharpening read costs:
+//   only the kAnisoSharpenedTaps central taps (the nodes 0.174 and 0.5, 77% of the weight) take
+//   it. 1280x720 brushed_steel frame of `bench raster --material brushed_steel --sphere-only`,
+//   CPU ms against the previous shaders in the same process (2 runs of 20 frames, load 7-9),
+//   and studio/outdoor: 8 taps 167/125, 169/131, 0.2167/0.0460; 4 taps 141/112, 142/114,
+//   0.2206/0.0486; 2 taps 142/120, 137/116, 0.2274/0.0521; none 134/119, 135/126 (the split
+//   into two loops), 0.2365/0.0539. The red_plastic frame measured 65-78 the same way.
+const float kAnisoSharpen = 0.15f;
+const float kAnisoSharpenLod = 1.0f;
+const int kAnisoSharpenedTaps = 4;
+// The nodes x_k >= 0; the weights follow from them, w = 2 / (n + 1) (1 - x^2) (sin^2 = 1 - cos^2),
+// and sum to 1 over the 2 x 4 taps.
+const float kAnisoNode[4] = float[4](0.17365f, 0.5f, 0.76604f, 0.93969f);
+// Tap i at node i / 2, on the side i & 1: the central nodes first (kAnisoSharpenedTaps).
+float anisotropicNode(int i) { return (i & 1) == 0 ? -kAnisoNode[i / 2] : kAnisoNode[i / 2]; }
+float anisotropicWeight(float x) { return 2.0f / float(kAnisoLobeTaps + 1) * (1.0f - x * x); }
+// The reflected direction (world) and round-lobe alpha of the tap at node x, weight w; alpha 0
+// where it falls below the horizon.
+vec4 anisotropicTap(GgxVndfFrame frame, vec2 along, float x, float w, vec3 wo, vec3 N, vec3 T,
+                    vec3 B, float alphaX, float alphaY, float alphaScale2, float pixel2) {
+    vec3 m = ggxVndfNormalFromDisk(frame, x * along.x, x * along.y, alphaX, alphaY);
     vec3 l = reflect(-wo, m);
     if (l.z <= 0.0f) return vec4(0.0f);
-    float alpha = sqrt(alphaScale2 / max(D_GGX_Aniso(m, alphaX, alphaY), 1e-6f) + pixel2);
+    float alpha =
+        sqrt(w * alphaScale2 / max(D_GGX_Aniso(m, alphaX, alphaY), 1e-6f) + pixel2);
     return vec4(l.x * T + l.y * B + l.z * N, alpha);
 }
 vec3 anisotropicLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float alphaX, float alphaY, vec3 dRdx,
@@ -445,34 +491,52 @@ vec3 anisotropicLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float alphaX, float
     GgxVndfFrame frame = makeGgxVndfFrame(wo, alphaX, alphaY);
     vec2 along = normalize(vec2(frame.t1.x, frame.t2.x));  // the local x axis in the disk
     float g1 = G1_SmithGGX(wo, alphaX, alphaY);
-    // alpha^2 = alphaScale2 / D(m): 1 / (4 pi n pdf(L)) with pdf(L) = G1 D / (4 wo.z).
-    float alphaScale2 = kAnisoTapScale * kAnisoTapScale * wo.z / (float(kAnisoLobeTaps) * g1 * PI);
+    // alpha^2 = w alphaScale2 / D(m): w / (4 pi pdf(L)) with pdf(L) = G1 D / (4 wo.z).
+    float alphaScale2 = kAnisoTapScale * kAnisoTapScale * wo.z / (g1 * PI);
     float pixel2 = kPixelFootprint * (dot(dRdx, dRdx) + dot(dRdy, dRdy)) / 48.0f;
-    // D <= 1 / (pi alphaX alphaY) and G1 <= 1 bound every tap's alpha from below: when that bound
-    // is above kSharpAlpha.y no tap reads the source equirect, and its loop is skipped (a branch
-    // inside the one loop cost llvmpipe 40% of the frame: it runs both sides).
-    bool sharp = alphaScale2 * PI * alphaX * alphaY + pixel2 < kSharpAlpha.y * kSharpAlpha.y;
+    // D <= 1 / (pi alphaX alphaY), G1 <= 1 and the outer taps' w bound every tap's alpha from
+    // below: when that bound is above kSharpAlpha.y no tap reads the source equirect, and its
+    // loop is skipped (a branch inside the one loop cost llvmpipe 40% of the frame: it runs both
+    // sides).
+    bool sharp = anisotropicWeight(kAnisoNode[3]) * alphaScale2 * PI * alphaX * alphaY + pixel2 <
+                 kSharpAlpha.y * kSharpAlpha.y;
     vec3 wide = vec3(0.0f), fine = vec3(0.0f);
-    float taps = 0.0f;
-    for (int i = 0; i < kAnisoLobeTaps; ++i) {
-        vec4 tap =
-            anisotropicTap(frame, along, i, wo, N, T, B, alphaX, alphaY, alphaScale2, pixel2);
+    float weights = 0.0f;
+    // Two loops, not a test inside one: llvmpipe would run the sharpening read for every tap.
+    for (int i = 0; i < kAnisoSharpenedTaps; ++i) {
+        float x = anisotropicNode(i), w = anisotropicWeight(x);
+        vec4 tap = anisotropicTap(frame, along, x, w, wo, N, T, B, alphaX, alphaY, alphaScale2,
+                                  pixel2);
         if (tap.w <= 0.0f) continue;
         float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, tap.w);
-        wide +=
-            t * textureLod(uPrefiltered, envDirection(tap.xyz), prefilteredLod(sqrt(tap.w))).rgb;
-        taps += 1.0f;
+        vec3 e = envDirection(tap.xyz);
+        float lod = prefilteredLod(sqrt(tap.w));
+        vec3 sharpened = (1.0f + kAnisoSharpen) * textureLod(uPrefiltered, e, lod).rgb -
+                         kAnisoSharpen * textureLod(uPrefiltered, e, lod + kAnisoSharpenLod).rgb;
+        wide += (w * t) * max(sharpened, vec3(0.0f));
+        weights += w;
+    }
+    for (int i = kAnisoSharpenedTaps; i < kAnisoLobeTaps; ++i) {
+        float x = anisotropicNode(i), w = anisotropicWeight(x);
+        vec4 tap = anisotropicTap(frame, along, x, w, wo, N, T, B, alphaX, alphaY, alphaScale2,
+                                  pixel2);
+        if (tap.w <= 0.0f) continue;
+        float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, tap.w);
+        wide += (w * t) *
+                textureLod(uPrefiltered, envDirection(tap.xyz), prefilteredLod(sqrt(tap.w))).rgb;
+        weights += w;
     }
     if (sharp) {
         for (int i = 0; i < kAnisoLobeTaps; ++i) {
-            vec4 tap =
-                anisotropicTap(frame, along, i, wo, N, T, B, alphaX, alphaY, alphaScale2, pixel2);
+            float x = anisotropicNode(i), w = anisotropicWeight(x);
+            vec4 tap = anisotropicTap(frame, along, x, w, wo, N, T, B, alphaX, alphaY,
+                                      alphaScale2, pixel2);
             if (tap.w <= 0.0f) continue;
             float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, tap.w);
-            fine += (1.0f - t) * equirectFootprintRadiance(tap.xyz, kFootprintScale * tap.w);
+            fine += (w * (1.0f - t)) * equirectFootprintRadiance(tap.xyz, kFootprintScale * tap.w);
         }
     }
-    return (wide + fine) / max(taps, 1.0f);
+    return (wide + fine) / max(weights, 1e-6f);
 }
 #endif
 
