@@ -464,7 +464,10 @@ const vec2 kAnisoLineFade = vec2(0.0f, 0.7f);
 //   CPU ms against the previous shaders in the same process (2 runs of 20 frames, load 7-9),
 //   and studio/outdoor: 8 taps 167/125, 169/131, 0.2167/0.0460; 4 taps 141/112, 142/114,
 //   0.2206/0.0486; 2 taps 142/120, 137/116, 0.2274/0.0521; none 134/119, 135/126 (the split
-//   into two loops), 0.2365/0.0539. The red_plastic frame measured 65-78 the same way.
+//   into two loops), 0.2365/0.0539. The red_plastic frame measured 65-78 the same way. With
+//   4 sharpened taps, c, lod step 0.2, 1: 0.2201/0.0502; 0.2, 1.3: 0.2235/0.0532; 0.25, 1:
+//   0.2227/0.0534; 0.25, 1.3: 0.2307/0.0597; and kAnisoTapScale 0.9 / 1.1 with the new nodes:
+//   0.2260/0.0517, 0.2237/0.0484 (1: 0.2206/0.0486).
 const float kAnisoSharpen = 0.15f;
 const float kAnisoSharpenLod = 1.0f;
 const int kAnisoSharpenedTaps = 4;
