@@ -453,28 +453,31 @@ const vec2 kAnisoLineFade = vec2(0.0f, 0.7f);
 //   rows across per node too (8 x 2: 0.247/0.047). What helped is a lighter-tailed kernel, each
 //   tap's read sharpened by the next level's, (1 + c) L(lod) - c L(lod + kAnisoSharpenLod),
 //   kAnisoSharpen c (a uniform environment reads the same at both levels, so the furnace is
-//   unchanged). Scan (studio/outdoor; c, lod step): 0.1, 0.7: 0.2246/0.0488; 0.1, 1.3:
-//   0.2182/0.0453; 0.12, 0.8 / 1 / 1.2: 0.2210/0.0473, 0.2184/0.0458, 0.2172/0.0456; 0.15, 1:
+//   unchanged). Scan (studio/outdoor; c, lod step; a read per tap, all 8): 0.1, 0.7:
+//   0.2246/0.0488; 0.1, 1.3: 0.2182/0.0453; 0.12, 0.8 / 1 / 1.2: 0.2210/0.0473, 0.2184/0.0458,
+//   0.2172/0.0456; 0.15, 1:
 //   0.2167/0.0460; 0.15, 2: 0.2280/0.0592; 0.18, 0.8 / 1 / 1.2: 0.2176/0.0470, 0.2161/0.0470,
 //   0.2171/0.0496; 0.2, 0.7: 0.2191/0.0478; 0.3, 1: 0.2268/0.0591; 0.3, 2: 0.2715/0.1055.
 //   A fifth of each tap from the source equirect's box-filtered footprint (no tails) on top of
-//   it measured 0.2037/0.0484, for a third read per tap; not taken. The sharpening read costs:
-//   only the kAnisoSharpenedTaps central taps (the nodes 0.174 and 0.5, 77% of the weight) take
-//   it. 1280x720 brushed_steel frame of `bench raster --material brushed_steel --sphere-only`,
-//   CPU ms against the previous shaders in the same process (2 runs of 20 frames, load 7-9),
-//   and studio/outdoor: 8 taps 167/125, 169/131, 0.2167/0.0460; 4 taps 141/112, 142/114,
-//   0.2206/0.0486; 2 taps 142/120, 137/116, 0.2274/0.0521; none 134/119, 135/126 (the split
-//   into two loops), 0.2365/0.0539. The red_plastic frame measured 65-78 the same way. With
-//   4 sharpened taps, c, lod step 0.2, 1: 0.2201/0.0502; 0.2, 1.3: 0.2235/0.0532; 0.25, 1:
-//   0.2227/0.0534; 0.25, 1.3: 0.2307/0.0597; and kAnisoTapScale 0.9 / 1.1 with the new nodes:
-//   0.2260/0.0517, 0.2237/0.0484 (1: 0.2206/0.0486).
+//   it measured 0.2037/0.0484, for a third read per tap; not taken. The sharpening read costs,
+//   so each pair of taps +-x_k takes one, about the pair's weighted mean direction at the mean
+//   lod + kAnisoSharpenLod (the level 4x wider in alpha covers both): 0.2080/0.0432, better than
+//   a read per tap, which 1280x720 frames of `bench raster --material brushed_steel
+//   --sphere-only` (CPU ms against the previous shaders in the same process, 20 frames a run,
+//   load 4-9) put at 167/125, 169/131 for all 8 taps, 141/112, 142/114 for the central 4 only
+//   (0.2206/0.0486), 142/120, 137/116 for the central 2 (0.2274/0.0521). One read per pair:
+//   128/111, 132/113, 120/106 (+13-17%; the red_plastic frame 54-58 in the same runs); per pair
+//   of the central 4 / 2 taps only: 0.2161/0.0467 / 0.2266/0.0518 at 121/107, 123/104. With a
+//   read per central tap (4), c, lod step 0.2, 1: 0.2201/0.0502; 0.2, 1.3: 0.2235/0.0532; 0.25,
+//   1: 0.2227/0.0534; 0.25, 1.3: 0.2307/0.0597; kAnisoTapScale 0.9 / 1.1 with the new nodes:
+//   0.2260/0.0517, 0.2237/0.0484 (1: 0.2206/0.0486). One read per pair (as here), c, lod step:
+//   0.1, 1: 0.2143/0.0441; 0.2, 1: 0.2059/0.0458; 0.15, 0.8 / 1.3: 0.2107/0.0438, 0.2100/0.0462.
 const float kAnisoSharpen = 0.15f;
 const float kAnisoSharpenLod = 1.0f;
-const int kAnisoSharpenedTaps = 4;
 // The nodes x_k >= 0; the weights follow from them, w = 2 / (n + 1) (1 - x^2) (sin^2 = 1 - cos^2),
 // and sum to 1 over the 2 x 4 taps.
 const float kAnisoNode[4] = float[4](0.17365f, 0.5f, 0.76604f, 0.93969f);
-// Tap i at node i / 2, on the side i & 1: the central nodes first (kAnisoSharpenedTaps).
+// Tap i at node i / 2, on the side i & 1.
 float anisotropicNode(int i) { return (i & 1) == 0 ? -kAnisoNode[i / 2] : kAnisoNode[i / 2]; }
 float anisotropicWeight(float x) { return 2.0f / float(kAnisoLobeTaps + 1) * (1.0f - x * x); }
 // The reflected direction (world) and round-lobe alpha of the tap at node x, weight w; alpha 0
@@ -505,29 +508,28 @@ vec3 anisotropicLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float alphaX, float
                  kSharpAlpha.y * kSharpAlpha.y;
     vec3 wide = vec3(0.0f), fine = vec3(0.0f);
     float weights = 0.0f;
-    // Two loops, not a test inside one: llvmpipe would run the sharpening read for every tap.
-    for (int i = 0; i < kAnisoSharpenedTaps; ++i) {
-        float x = anisotropicNode(i), w = anisotropicWeight(x);
-        vec4 tap = anisotropicTap(frame, along, x, w, wo, N, T, B, alphaX, alphaY, alphaScale2,
-                                  pixel2);
-        if (tap.w <= 0.0f) continue;
-        float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, tap.w);
-        vec3 e = envDirection(tap.xyz);
-        float lod = prefilteredLod(sqrt(tap.w));
-        vec3 sharpened = (1.0f + kAnisoSharpen) * textureLod(uPrefiltered, e, lod).rgb -
-                         kAnisoSharpen * textureLod(uPrefiltered, e, lod + kAnisoSharpenLod).rgb;
-        wide += (w * t) * max(sharpened, vec3(0.0f));
-        weights += w;
-    }
-    for (int i = kAnisoSharpenedTaps; i < kAnisoLobeTaps; ++i) {
-        float x = anisotropicNode(i), w = anisotropicWeight(x);
-        vec4 tap = anisotropicTap(frame, along, x, w, wo, N, T, B, alphaX, alphaY, alphaScale2,
-                                  pixel2);
-        if (tap.w <= 0.0f) continue;
-        float t = smoothstep(kSharpAlpha.x, kSharpAlpha.y, tap.w);
-        wide += (w * t) *
-                textureLod(uPrefiltered, envDirection(tap.xyz), prefilteredLod(sqrt(tap.w))).rgb;
-        weights += w;
+    // The taps by pairs +-x_k, each pair sharpened by one wider read (kAnisoSharpen).
+    for (int k = 0; k < kAnisoLobeTaps / 2; ++k) {
+        float x = kAnisoNode[k], w = anisotropicWeight(x);
+        vec4 tapA = anisotropicTap(frame, along, -x, w, wo, N, T, B, alphaX, alphaY, alphaScale2,
+                                   pixel2);
+        vec4 tapB = anisotropicTap(frame, along, x, w, wo, N, T, B, alphaX, alphaY, alphaScale2,
+                                   pixel2);
+        // A tap below the horizon (alpha 0) has weight 0 and direction 0.
+        float wA = tapA.w > 0.0f ? w : 0.0f, wB = tapB.w > 0.0f ? w : 0.0f;
+        float tA = wA * smoothstep(kSharpAlpha.x, kSharpAlpha.y, tapA.w);
+        float tB = wB * smoothstep(kSharpAlpha.x, kSharpAlpha.y, tapB.w);
+        vec3 eA = envDirection(tapA.xyz), eB = envDirection(tapB.xyz);
+        float lodA = prefilteredLod(sqrt(tapA.w)), lodB = prefilteredLod(sqrt(tapB.w));
+        vec3 pair = tA * textureLod(uPrefiltered, eA, lodA).rgb +
+                    tB * textureLod(uPrefiltered, eB, lodB).rgb;
+        // Both below the horizon: any direction will do, its weight is 0.
+        vec3 between = tA + tB > 0.0f ? tA * eA + tB * eB : envDirection(N);
+        vec3 wider =
+            textureLod(uPrefiltered, between, 0.5f * (lodA + lodB) + kAnisoSharpenLod).rgb;
+        wide += max((1.0f + kAnisoSharpen) * pair - (kAnisoSharpen * (tA + tB)) * wider,
+                    vec3(0.0f));
+        weights += wA + wB;
     }
     if (sharp) {
         for (int i = 0; i < kAnisoLobeTaps; ++i) {
