@@ -9,10 +9,18 @@ namespace pbr::trace {
 
 namespace {
 
-// Weights of texels c-1, c, c+1 in the mean of the 1D linear interpolant over [c-1/2, c+1/2]:
-// the integral of the hat functions over the texel, 1/8, 3/4, 1/8.
-constexpr float kSideWeight = 0.125f;
-constexpr float kCentreWeight = 0.75f;
+// Cells per texel side of the sampling density: the bilinear radiance varies across a texel,
+// most on the edges of small bright lights, where a density constant over the texel makes
+// L / pdf swing between ~0 and ~2x. Noise at 16/64/256 spp on the canonical sphere (relMAE of
+// two seeds / sqrt 2), matte_white studio: 1 cell 0.0781/0.0306/0.0142, 2: 0.0588/0.0208/0.0093,
+// 4: 0.0541/0.0188/0.0068, 8: 0.0519/0.0160/0.0058 (Cycles 3.4: 0.0496/0.0170/0.0064). 4 up
+// to 512-texel-wide maps, fewer on wider ones: the grid stays within 2048 x 1024 cells (16 MB of
+// density and CDF), and a wider map's lights span more texels, so less of them is edge.
+constexpr int kMaxCellColumns = 2048;
+constexpr int kMaxCellsPerTexel = 4;
+int cellsPerTexel(int width) {
+    return std::clamp(kMaxCellColumns / width, 1, kMaxCellsPerTexel);
+}
 constexpr double kPi = 3.14159265358979323846;
 
 // The CDF of n weights >= 0 (uniform where they sum to 0) as n + 1 nondecreasing values from
@@ -59,73 +67,98 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
         for (int x = 0; x < width_; ++x) padded[x] = row[x];
         padded[width_] = row[0];
     }
+    const int k = cellsPerTexel(width_);
+    cellsX_ = width_ * k;
+    cellsY_ = height_ * k;
     // The tables of sampleDirection's angles (environment_map.h); in double, rounded once.
-    angleTables_ = width_ >= 16 && height_ >= 8;
+    angleTables_ = cellsX_ >= 16 && cellsY_ >= 8;
     if (angleTables_) {
-        rowAngles_.resize(size_t(height_));
-        for (int y = 0; y < height_; ++y) {
-            double theta = (double(y) + 0.5) / double(height_) * kPi;
+        rowAngles_.resize(size_t(cellsY_));
+        for (int y = 0; y < cellsY_; ++y) {
+            double theta = (double(y) + 0.5) / double(cellsY_) * kPi;
             rowAngles_[size_t(y)] = glm::vec2(float(std::sin(theta)), float(std::cos(theta)));
         }
-        columnAngles_.resize(size_t(width_));
-        for (int x = 0; x < width_; ++x) {
-            double phi = ((double(x) + 0.5) / double(width_) - 0.5) * 2.0 * kPi;
+        columnAngles_.resize(size_t(cellsX_));
+        for (int x = 0; x < cellsX_; ++x) {
+            double phi = ((double(x) + 0.5) / double(cellsX_) - 0.5) * 2.0 * kPi;
             columnAngles_[size_t(x)] = glm::vec2(float(std::sin(phi)), float(std::cos(phi)));
         }
     }
     std::vector<float> lum(n);
     for (size_t i = 0; i < n; ++i) lum[i] = shading::luminance(clean[i]);
-    // Separable (1/8, 3/4, 1/8) filter: along u with wraparound, then along v with clamping,
-    // exactly the addressing of lookupUv.
-    std::vector<float> rowFiltered(n);
+    // The mean of the 1D linear interpolant over cell s of a texel, as weights of the texel's
+    // left neighbour, itself and its right neighbour: over [a, b] in texel units about the centre,
+    // the hats give the neighbours mean(max(-t, 0)) and mean(max(t, 0)) (1/8, 3/4, 1/8 for one
+    // cell per texel; 1/4, 3/4, 0 and 0, 3/4, 1/4 for two).
+    std::vector<glm::vec3> cellWeights(static_cast<size_t>(k));
+    for (int c = 0; c < k; ++c) {
+        double a = double(c) / k - 0.5, b = double(c + 1) / k - 0.5;
+        auto sq = [](double t) { return t * t; };
+        double left = (sq(std::max(-a, 0.0)) - sq(std::max(-b, 0.0))) * 0.5 / (b - a);
+        double right = (sq(std::max(b, 0.0)) - sq(std::max(a, 0.0))) * 0.5 / (b - a);
+        cellWeights[size_t(c)] = glm::vec3(float(left), float(1.0 - left - right), float(right));
+    }
+    // Separable: along u with wraparound, then along v with clamping, exactly the addressing of
+    // lookupUv.
+    const size_t cells = size_t(cellsX_) * size_t(cellsY_);
+    std::vector<float> rowFiltered(size_t(height_) * size_t(cellsX_));
     for (int y = 0; y < height_; ++y) {
         const float* row = &lum[size_t(y) * size_t(width_)];
         for (int x = 0; x < width_; ++x) {
             int xl = x == 0 ? width_ - 1 : x - 1;
             int xr = x == width_ - 1 ? 0 : x + 1;
-            rowFiltered[size_t(y) * size_t(width_) + size_t(x)] =
-                kSideWeight * (row[xl] + row[xr]) + kCentreWeight * row[x];
+            for (int c = 0; c < k; ++c) {
+                glm::vec3 w = cellWeights[size_t(c)];
+                rowFiltered[size_t(y) * size_t(cellsX_) + size_t(x * k + c)] =
+                    w.x * row[xl] + w.y * row[x] + w.z * row[xr];
+            }
         }
     }
-    std::vector<double> weight(n);
+    std::vector<double> weight(cells);
     double total = 0.0;
     for (int y = 0; y < height_; ++y) {
         int yu = y == 0 ? 0 : y - 1;
         int yd = y == height_ - 1 ? y : y + 1;
-        float sinTheta = std::sin((float(y) + 0.5f) / float(height_) * shading::PI);
-        for (int x = 0; x < width_; ++x) {
-            auto at = [&](int yy) { return rowFiltered[size_t(yy) * size_t(width_) + size_t(x)]; };
-            double w =
-                double(kSideWeight * (at(yu) + at(yd)) + kCentreWeight * at(y)) * double(sinTheta);
-            weight[size_t(y) * size_t(width_) + size_t(x)] = w;
-            total += w;
+        for (int c = 0; c < k; ++c) {
+            const int cy = y * k + c;
+            glm::vec3 w = cellWeights[size_t(c)];
+            float sinTheta = std::sin((float(cy) + 0.5f) / float(cellsY_) * shading::PI);
+            for (int x = 0; x < cellsX_; ++x) {
+                auto at = [&](int yy) {
+                    return rowFiltered[size_t(yy) * size_t(cellsX_) + size_t(x)];
+                };
+                double cellWeight =
+                    double(w.x * at(yu) + w.y * at(y) + w.z * at(yd)) * double(sinTheta);
+                weight[size_t(cy) * size_t(cellsX_) + size_t(x)] = cellWeight;
+                total += cellWeight;
+            }
         }
     }
     // The CDFs of the inversion (header): each row's conditional CDF over its columns, then the
     // marginal over the rows' totals, all in double. A row (or the whole map) of weight 0 gets a
     // uniform CDF that keeps the search in bounds; the density scale stays 0 for a black map.
-    const size_t cdfStride = size_t(width_) + 1;
-    columnCdf_.assign(cdfStride * size_t(height_), 0.0);
-    columnGuide_.assign(n, 0u);
-    std::vector<double> rowWeight(size_t(height_), 0.0);
-    for (int y = 0; y < height_; ++y) {
-        const double* w = &weight[size_t(y) * size_t(width_)];
-        for (int x = 0; x < width_; ++x) rowWeight[size_t(y)] += w[x];
-        buildGuidedCdf(w, width_, &columnCdf_[size_t(y) * cdfStride],
-                       &columnGuide_[size_t(y) * size_t(width_)]);
+    const size_t cdfStride = size_t(cellsX_) + 1;
+    columnCdf_.assign(cdfStride * size_t(cellsY_), 0.0);
+    columnGuide_.assign(cells, 0u);
+    std::vector<double> rowWeight(size_t(cellsY_), 0.0);
+    for (int y = 0; y < cellsY_; ++y) {
+        const double* w = &weight[size_t(y) * size_t(cellsX_)];
+        for (int x = 0; x < cellsX_; ++x) rowWeight[size_t(y)] += w[x];
+        buildGuidedCdf(w, cellsX_, &columnCdf_[size_t(y) * cdfStride],
+                       &columnGuide_[size_t(y) * size_t(cellsX_)]);
     }
-    rowCdf_.assign(size_t(height_) + 1, 0.0);
-    rowGuide_.assign(size_t(height_), 0u);
-    buildGuidedCdf(rowWeight.data(), height_, rowCdf_.data(), rowGuide_.data());
-    pdfUv_.assign(n, 0.0f);
+    rowCdf_.assign(size_t(cellsY_) + 1, 0.0);
+    rowGuide_.assign(size_t(cellsY_), 0u);
+    buildGuidedCdf(rowWeight.data(), cellsY_, rowCdf_.data(), rowGuide_.data());
+    pdfUv_.assign(cells, 0.0f);
     if (!(total > 0.0)) return;  // a black map: sample() reports pdf 0, pdf() returns 0
-    uvDensityScale_ = double(n);
+    uvDensityScale_ = double(cells);
     // pdf() gives each texel the probability the inversion draws it with (its two intervals).
-    for (int y = 0; y < height_; ++y) {
+    for (int y = 0; y < cellsY_; ++y) {
         const double rowWidth = rowCdf_[size_t(y) + 1] - rowCdf_[size_t(y)];
         const double* cdf = &columnCdf_[size_t(y) * cdfStride];
-        for (int x = 0; x < width_; ++x)
-            pdfUv_[size_t(y) * size_t(width_) + size_t(x)] =
+        for (int x = 0; x < cellsX_; ++x)
+            pdfUv_[size_t(y) * size_t(cellsX_) + size_t(x)] =
                 float(rowWidth * (cdf[x + 1] - cdf[x]) * uvDensityScale_);
     }
 }

@@ -20,8 +20,13 @@
 // (k - 1) / G, so the forward search walks about one interval. The CDFs are doubles: near the end
 // of a float CDF (values ~1, spacing 6e-8) a dim texel's interval would round to nothing and never
 // be drawn although its density is > 0.
+// The density's grid is finer than the texels (up to 4 x 4 cells per texel, cellsPerTexel in
+// environment_map.cpp), each cell weighted by the mean of the bilinear luminance over it x
+// sin(theta at its centre): at one cell per texel the edges of small bright lights, bright on
+// one side of a texel and dark on the other, made L / pdf swing across the texel (noise at
+// 16/64/256 spp, matte_white studio: 0.0781/0.0306/0.0142 at 1 cell, 0.0541/0.0188/0.0068 at 4x4).
 // Density per solid angle: pdf = pdf_uv / (2 pi^2 sin(theta)) (equirectSolidAngleDensity); the
-// texel's pdf_uv is W H times the product of its two CDF intervals, the probability the
+// cell's pdf_uv is the cell count times the product of its two CDF intervals, the probability the
 // inversion gives it.
 //
 // Directions map to uv with the rasterizer's equirectUvFromDirection (equirect.glsl).
@@ -82,6 +87,8 @@ class EnvironmentMap {
 
     int width_;
     int height_;
+    int cellsX_;  // the density's grid (cellsPerTexel in environment_map.cpp)
+    int cellsY_;
     std::vector<glm::vec3> texels_;  // (W + 1) x (H + 1), padded for lookupUv (constructor)
     std::vector<float> pdfUv_;       // per texel: density per unit uv area
     // The inversion's tables (the header's note): the marginal CDF over rows (H + 1 values, 0 to
@@ -187,23 +194,24 @@ inline CdfInterval invertGuidedCdf(const double* cdf, const uint32_t* guide, int
 
 inline EnvironmentSample EnvironmentMap::sampleDirection(glm::vec2 u) const {
     EnvironmentSample s;
-    const CdfInterval row = invertGuidedCdf(rowCdf_.data(), rowGuide_.data(), height_, u.y);
+    const CdfInterval row = invertGuidedCdf(rowCdf_.data(), rowGuide_.data(), cellsY_, u.y);
     const size_t y = size_t(row.index);
-    const CdfInterval column = invertGuidedCdf(&columnCdf_[y * (size_t(width_) + 1)],
-                                               &columnGuide_[y * size_t(width_)], width_, u.x);
+    const CdfInterval column = invertGuidedCdf(&columnCdf_[y * (size_t(cellsX_) + 1)],
+                                               &columnGuide_[y * size_t(cellsX_)], cellsX_, u.x);
     const size_t x = size_t(column.index);
     const float uX = column.offset, uY = row.offset;
     float pdfUv = float(row.width * column.width * uvDensityScale_);
-    glm::vec2 uv((float(x) + uX) / float(width_), (float(y) + uY) / float(height_));
+    glm::vec2 uv((float(x) + uX) / float(cellsX_), (float(y) + uY) / float(cellsY_));
     float jacobian;
     if (angleTables_) {
-        // theta = theta_centre + e and phi = phi_centre + d with |e| <= pi / (2 H) and
-        // |d| <= pi / W: the angle-sum identities on the centre's tabled sin and cos. The same
-        // direction as equirectDirectionFromUv(uv) to a few ulps (EnvironmentMap test).
+        // theta = theta_centre + e and phi = phi_centre + d with |e| <= pi / (2 cellsY) and
+        // |d| <= pi / cellsX (a cell's centre): the angle-sum identities on the centre's tabled sin
+        // and cos. The same direction as equirectDirectionFromUv(uv) to a few ulps (EnvironmentMap
+        // test).
         const glm::vec2 rowAngles = rowAngles_[y];
         const glm::vec2 columnAngles = columnAngles_[x];
-        const glm::vec2 e = smallAngleSinCos((uY - 0.5f) * (shading::PI / float(height_)));
-        const glm::vec2 d = smallAngleSinCos((uX - 0.5f) * (shading::TWO_PI / float(width_)));
+        const glm::vec2 e = smallAngleSinCos((uY - 0.5f) * (shading::PI / float(cellsY_)));
+        const glm::vec2 d = smallAngleSinCos((uX - 0.5f) * (shading::TWO_PI / float(cellsX_)));
         float sinTheta = rowAngles.x * e.y + rowAngles.y * e.x;
         float cosTheta = rowAngles.y * e.y - rowAngles.x * e.x;
         float sinPhi = columnAngles.x * d.y + columnAngles.y * d.x;
@@ -223,11 +231,11 @@ inline EnvironmentSample EnvironmentMap::sampleDirection(glm::vec2 u) const {
 }
 
 inline float EnvironmentMap::pdfUv(glm::vec2 uv, float sinTheta) const {
-    int x = glm::clamp(int(uv.x * float(width_)), 0, width_ - 1);
-    int y = glm::clamp(int(uv.y * float(height_)), 0, height_ - 1);
+    int x = glm::clamp(int(uv.x * float(cellsX_)), 0, cellsX_ - 1);
+    int y = glm::clamp(int(uv.y * float(cellsY_)), 0, cellsY_ - 1);
     float jacobian = shading::equirectSolidAngleDensityFromSin(sinTheta);
     if (!(jacobian > 0.0f)) return 0.0f;
-    return pdfUv_[size_t(y) * size_t(width_) + size_t(x)] / jacobian;
+    return pdfUv_[size_t(y) * size_t(cellsX_) + size_t(x)] / jacobian;
 }
 
 // sin(theta) of a unit direction is sqrt(x^2 + z^2): no sin(v pi) after the uv mapping.

@@ -53,8 +53,8 @@ TEST(EnvironmentMap, DensityIsNormalisedAndConsistent) {
                 mismatches, seSampled / seUniform);
 }
 
-// sampleDirection turns the texel centre's tabled angles by the offset inside the texel
-// (angle-sum identities, no sin/cos call) on maps of at least 16 x 8 texels, and takes
+// sampleDirection turns the cell centre's tabled angles by the offset inside the cell
+// (angle-sum identities, no sin/cos call) on grids of at least 16 x 8 cells, and takes
 // equirectDirectionFromUv on smaller ones: either way the direction is that of the uv it reports,
 // a unit vector, with the density pdf() gives it.
 TEST(EnvironmentMap, SampledDirectionIsTheDirectionOfItsUv) {
@@ -77,14 +77,15 @@ TEST(EnvironmentMap, SampledDirectionIsTheDirectionOfItsUv) {
             maxLength = std::max(maxLength, std::abs(double(glm::length(s.direction)) - 1.0));
             if (std::abs(map.pdf(s.direction) - s.pdf) > 1e-4f * s.pdf) ++mismatches;
         }
-        // Measured: direction within 4.7e-7 of equirectDirectionFromUv (a few float ulps; libm's
+        // Measured: direction within 5e-7 of equirectDirectionFromUv (a few float ulps; libm's
         // sin and cos are ~1 ulp off themselves), unit length within 2.4e-7; pdf(direction)
-        // differs from the reported density on 0-3 of the 1e5 samples, those whose direction
-        // rounds across a texel edge into a neighbour of another density (as in the test above);
-        // the limit 10 is about 3x the worst measured.
+        // differs from the reported density on 0-12 of the 1e5 samples, those whose direction
+        // rounds across a cell edge into a neighbour of another density (as in the test above;
+        // 0-3 at one cell per texel, before the density's grid had 4x the edges per axis);
+        // the limit 40 is about 3x the worst measured.
         EXPECT_LT(maxError, 1e-6) << size[0] << "x" << size[1];
         EXPECT_LT(maxLength, 1e-6) << size[0] << "x" << size[1];
-        EXPECT_LE(mismatches, 10) << size[0] << "x" << size[1];
+        EXPECT_LE(mismatches, 40) << size[0] << "x" << size[1];
         std::printf("%dx%d: direction %.3g, length %.3g, density mismatches %d of %d\n", size[0],
                     size[1], maxError, maxLength, mismatches, count);
     }
