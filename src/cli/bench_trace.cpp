@@ -186,8 +186,8 @@ void run(const BenchOptions& o) {
             std::printf("> %d | - | %.4f |\n", o.maxSpp, r.relMaeAt64);
     }
     std::printf(
-        "(Blender 3.4 Cycles, CPU, this machine class, sphere scene: ~1.6 M paths/s, "
-        "issue 4)\n");
+        "(Blender 3.4 Cycles on the sphere scene: ~1.6 M paths/s on this machine class, issue 4; "
+        "`pbrview bench cycles` measures it here)\n");
 }
 
 void setup(CLI::App& bench) {
