@@ -58,7 +58,7 @@ struct BsdfParams {
     vec3 msFresnel;  // F_ms
     // Material-only parts of the per-vertex terms (makeBsdfVertex, the Kulla-Conty lobe), computed
     // here once rather than at every path vertex; the path tracer reads them, the rasterizer
-    // uploads none of them (it calls neither).
+    // calls neither and only uploads them (its shaders pass the struct whole).
     MsTableRow msRow;  // the energy table's rows about msRoughness
     float diffuseStrategyAlbedo;  // the diffuse strategy's albedo estimate without the F_ms part
     float msStrategyAlbedo;  // specularWeight luminance(F_ms): that part per unit 1 - E(NoV)
