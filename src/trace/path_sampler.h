@@ -218,19 +218,6 @@ class PathSampler {
         glm::uvec2 r = scrambled2D();
         return glm::vec2(sobol::reversedToFloat(r.x), sobol::reversedToFloat(r.y));
     }
-    // One 2D request as a 32-bit integer (next2DBits().x) and a float (toFloat of .y).
-    struct BitsAndFloat {
-        uint32_t bits;
-        float u;
-    };
-    BitsAndFloat nextBitsAndFloat() {
-        if (request_ >= kQmcRequests) {
-            glm::uvec2 b = next2DBits();
-            return BitsAndFloat{b.x, sobol::toFloat(b.y)};
-        }
-        glm::uvec2 r = scrambled2D();
-        return BitsAndFloat{sobol::reverseBitsByTable(r.x), sobol::reversedToFloat(r.y)};
-    }
     // One dimension: the Owen-scrambled van der Corput sequence at a shuffled index.
     float next1D() {
         if (request_ >= kQmcRequests) {

@@ -90,9 +90,7 @@ TEST(PathSampler, SharedPixelSeedsGiveEachSampleItsOwnSequence) {
                 if (r % 3 == 1) {
                     ASSERT_EQ(a.next1D(), b.next1D()) << pixel << " " << s << " " << r;
                 } else if (r % 3 == 2) {
-                    PathSampler::BitsAndFloat x = a.nextBitsAndFloat(), y = b.nextBitsAndFloat();
-                    ASSERT_EQ(x.bits, y.bits) << pixel << " " << s << " " << r;
-                    ASSERT_EQ(x.u, y.u) << pixel << " " << s << " " << r;
+                    ASSERT_EQ(a.next2DBits(), b.next2DBits()) << pixel << " " << s << " " << r;
                 } else {
                     ASSERT_EQ(a.next2D(), b.next2D()) << pixel << " " << s << " " << r;
                 }
