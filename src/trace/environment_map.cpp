@@ -153,7 +153,7 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
     pdfUv_.assign(cells, 0.0f);
     if (!(total > 0.0)) return;  // a black map: sample() reports pdf 0, pdf() returns 0
     uvDensityScale_ = double(cells);
-    // pdf() gives each texel the probability the inversion draws it with (its two intervals).
+    // pdf() gives each cell the probability the inversion draws it with (its two intervals).
     for (int y = 0; y < cellsY_; ++y) {
         const double rowWidth = rowCdf_[size_t(y) + 1] - rowCdf_[size_t(y)];
         const double* cdf = &columnCdf_[size_t(y) * cdfStride];

@@ -5,26 +5,25 @@
 // wrapping around in u and clamping in v. It is what the rasterizer's level 0 sees: its
 // equirect -> cube conversion samples the equirect bilinearly with the same wrap/clamp.
 //
-// Sampling: a piecewise-constant 2D density over the texels (pbrt-v4's PiecewiseConstant2D over
-// an ImageInfiniteLight) with texel weight = mean luminance of the bilinear radiance over the
-// texel x sin(theta at the texel centre), so that the uv density follows L sin(theta), i.e. the
-// radiance per solid angle. The mean of the bilinear interpolant over a texel is the separable
-// filter (1/8, 3/4, 1/8) of the texel and its neighbours; it is > 0 wherever the interpolated
-// radiance is, so light sampling alone is unbiased. One 2D point draws a direction by inverting
-// two CDFs (pbrt-v4 PiecewiseConstant2D::Sample): its y picks the row from the marginal CDF, its x
-// the column from that row's conditional CDF, and each coordinate's offset inside the interval it
-// fell in is the position inside the texel. The inversion is monotone in each coordinate, so the
-// stratification of the sampler's 2D points carries over to the directions (Walker's alias
-// method, used before, scrambled the texel choice and took four numbers). Each inversion starts
-// from a guide table (Chen and Asau 1974, "indexed search"): guide[k] is the interval that holds
-// (k - 1) / G, so the forward search walks about one interval. The CDFs are doubles: near the end
-// of a float CDF (values ~1, spacing 6e-8) a dim texel's interval would round to nothing and never
-// be drawn although its density is > 0.
-// The density's grid is finer than the texels (up to 4 x 4 cells per texel, cellsPerTexel in
-// environment_map.cpp), each cell weighted by the mean of the bilinear luminance over it x
-// sin(theta at its centre): at one cell per texel the edges of small bright lights, bright on
-// one side of a texel and dark on the other, made L / pdf swing across the texel (noise at
-// 16/64/256 spp, matte_white studio: 0.0781/0.0306/0.0142 at 1 cell, 0.0541/0.0188/0.0068 at 4x4).
+// Sampling: a piecewise-constant 2D density (pbrt-v4's PiecewiseConstant2D over an
+// ImageInfiniteLight) over a grid of cells finer than the texels (up to 4 x 4 per texel,
+// cellsPerTexel in environment_map.cpp), each cell weighted by the mean luminance of the bilinear
+// radiance over it x sin(theta at its centre), so that the uv density follows L sin(theta), i.e.
+// the radiance per solid angle. The mean of the bilinear interpolant over a cell is a separable
+// filter of the texel and its neighbours (1/8, 3/4, 1/8 for a whole texel); it is > 0 wherever
+// the interpolated radiance is, so light sampling alone is unbiased. Cells rather than texels:
+// at one cell per texel the edges of small bright lights, bright on one side of a texel and dark
+// on the other, made L / pdf swing across the texel (noise at 16/64/256 spp, matte_white studio:
+// 0.0781/0.0306/0.0142 at 1 cell, 0.0541/0.0188/0.0068 at 4x4).
+// One 2D point draws a direction by inverting two CDFs (pbrt-v4 PiecewiseConstant2D::Sample): its
+// y picks the cell row from the marginal CDF, its x the column from that row's conditional CDF,
+// and each coordinate's offset inside the interval it fell in is the position inside the cell.
+// The inversion is monotone in each coordinate, so the stratification of the sampler's 2D points
+// carries over to the directions (Walker's alias method, used before, scrambled the texel choice
+// and took four numbers). Each inversion starts from a guide table (Chen and Asau 1974, "indexed
+// search"): guide[k] is the interval that holds (k - 1) / G, so the forward search walks about one
+// interval. The CDFs are doubles: near the end of a float CDF (values ~1, spacing 6e-8) a dim
+// cell's interval would round to nothing and never be drawn although its density is > 0.
 // Density per solid angle: pdf = pdf_uv / (2 pi^2 sin(theta)) (equirectSolidAngleDensity); the
 // cell's pdf_uv is the cell count times the product of its two CDF intervals, the probability the
 // inversion gives it.
@@ -90,24 +89,24 @@ class EnvironmentMap {
     int cellsX_;  // the density's grid (cellsPerTexel in environment_map.cpp)
     int cellsY_;
     std::vector<glm::vec3> texels_;  // (W + 1) x (H + 1), padded for lookupUv (constructor)
-    std::vector<float> pdfUv_;       // per texel: density per unit uv area
-    // The inversion's tables (the header's note): the marginal CDF over rows (H + 1 values, 0 to
-    // 1) and its guide (H entries), each row's conditional CDF (W + 1 values per row) and guide (W
-    // entries per row).
+    std::vector<float> pdfUv_;       // per cell: density per unit uv area
+    // The inversion's tables (the header's note), over the cells: the marginal CDF over rows
+    // (cellsY + 1 values, 0 to 1) and its guide (cellsY entries), each row's conditional CDF
+    // (cellsX + 1 values per row) and guide (cellsX entries per row).
     std::vector<double> rowCdf_;
     std::vector<uint32_t> rowGuide_;
     std::vector<double> columnCdf_;
     std::vector<uint32_t> columnGuide_;
-    // W H, the texel count that turns a probability into a density per unit uv area; 0 for a
-    // black map, whose tables are uniform only so that sampling stays in bounds.
+    // cellsX cellsY, the cell count that turns a probability into a density per unit uv area; 0 for
+    // a black map, whose tables are uniform only so that sampling stays in bounds.
     double uvDensityScale_ = 0.0;
 
-    // sampleDirection's angles without sin/cos calls: a texel's centre angles from these tables,
-    // turned by the small offset inside the texel (smallAngleSinCos). Only where the offsets stay
-    // within the polynomial's range (W >= 16, H >= 8); other maps take sin and cos.
+    // sampleDirection's angles without sin/cos calls: a cell's centre angles from these tables,
+    // turned by the small offset inside the cell (smallAngleSinCos). Only where the offsets stay
+    // within the polynomial's range (cellsX >= 16, cellsY >= 8); other maps take sin and cos.
     bool angleTables_ = false;
-    std::vector<glm::vec2> rowAngles_;     // per row: sin, cos of theta at the texel centre
-    std::vector<glm::vec2> columnAngles_;  // per column: sin, cos of phi at the texel centre
+    std::vector<glm::vec2> rowAngles_;     // per cell row: sin, cos of theta at its centre
+    std::vector<glm::vec2> columnAngles_;  // per cell column: sin, cos of phi at its centre
 };
 
 // sin and cos of |a| <= pi / 16 by their Taylor series (to a^7 and a^8: the remainders are below
