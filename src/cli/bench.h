@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "image/image.h"
 
 namespace pbr::cli {
 
@@ -20,6 +21,10 @@ struct BenchRegistrar {
 
 // "machine: <cpu model>, <cores> cores; date: <UTC ISO date>" for benchmark headers.
 std::string benchMachineLine();
+
+// `pbrview diff`'s relMAE of `test` against `reference` (diff/diff_metrics.h: over the pixels
+// the reference's alpha covers), the convergence figure of the tracer benchmarks.
+double benchRelMae(const Image& test, const Image& reference);
 
 }  // namespace pbr::cli
 

@@ -10,12 +10,10 @@
 // Blender is not a dependency of the build or the tests: this benchmark needs it on PATH
 // (Debian 12: `apt-get install blender`, 3.4.1) or --blender.
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -26,10 +24,10 @@
 
 #include "cli/bench.h"
 #include "core/error.h"
+#include "core/lap_clock.h"
 #include "core/material_io.h"
 #include "core/paths.h"
 #include "core/scene.h"
-#include "diff/diff_metrics.h"
 #include "image/environment.h"
 #include "image/image_io.h"
 #include "trace/tracer.h"
@@ -39,7 +37,6 @@ namespace pbr::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 struct BenchOptions {
     std::string blender = "blender";
@@ -50,12 +47,6 @@ struct BenchOptions {
     std::string environment = "studio";
     std::string outDir;  // keep the EXRs here; empty: a temporary folder, removed at the end
 };
-
-double processCpuSeconds() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 
 // Runs argv[0] (looked up on PATH) without a shell, so that no argument needs quoting; returns
 // its exit status and what it wrote to stdout (stderr passes through).
@@ -90,12 +81,6 @@ struct Render {
     double cpuSeconds = 0.0;
     Image image;
 };
-
-double relMae(const Image& test, const Image& reference) {
-    diff::DiffSettings settings;
-    settings.metric = diff::Metric::RelMae;
-    return diff::compareImages(test, reference, settings).relMae;
-}
 
 // key=value fields of one "PBRVIEW_CYCLES ..." line.
 std::map<std::string, std::string> fieldsOf(const std::string& line) {
@@ -178,21 +163,20 @@ std::vector<std::array<Render, 2>> renderCycles(const BenchOptions& o, const fs:
     return renders;
 }
 
-Render tracePbrview(const Scene& scene, int spp, uint64_t seed, int threads) {
-    trace::TraceOptions options;
-    options.threads = threads;
+// One render of `spp` samples with `seed`; `tracer` keeps the environment and its sampling
+// tables between renders (reset() reloads nothing for the same scene).
+Render tracePbrview(trace::ProgressiveTracer& tracer, const Scene& scene, int spp, uint64_t seed) {
+    trace::TraceOptions options = tracer.options();
     options.seed = seed;
-    trace::ProgressiveTracer tracer(options);
-    tracer.reset(scene);
-    tracer.addSamples(1);  // pages in the environment, as Cycles' warm-up render
+    tracer.setOptions(options);
     tracer.reset(scene);
     Render r;
     r.spp = spp;
-    Clock::time_point start = Clock::now();
-    double cpuStart = processCpuSeconds();
+    LapClock clock;
     tracer.addSamples(spp);
-    r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    r.cpuSeconds = processCpuSeconds() - cpuStart;
+    const LapTime time = clock.lap();
+    r.seconds = 1e-3 * time.wallMs;
+    r.cpuSeconds = 1e-3 * time.cpuMs;
     r.image = tracer.image();
     return r;
 }
@@ -229,18 +213,21 @@ void run(const BenchOptions& o) {
     scene.view.width = scene.view.height = o.size;
     scene.view.background.kind = BackgroundKind::Transparent;  // as Cycles' transparent film
     std::printf("pbrview: tracing the same sample counts and seeds...\n");
+    trace::TraceOptions options;
+    options.threads = threads;
+    trace::ProgressiveTracer tracer(options);
+    tracePbrview(tracer, scene, 1, 3);  // loads the scene and pages it in, as Cycles' warm-up
     std::vector<std::array<Render, 2>> ours;
     for (int spp : o.spp)
-        ours.push_back(
-            {tracePbrview(scene, spp, 1, threads), tracePbrview(scene, spp, 2, threads)});
+        ours.push_back({tracePbrview(tracer, scene, spp, 1), tracePbrview(tracer, scene, spp, 2)});
 
     std::printf(
         "\nNoise: relMAE of one render against the converged image, estimated as relMAE(seed 1, "
         "seed 2) / sqrt(2) (covered pixels)\n"
         "| spp | Cycles | pbrview | pbrview / Cycles |\n|---|---|---|---|\n");
     for (size_t i = 0; i < o.spp.size(); ++i) {
-        double c = relMae(cycles[i][0].image, cycles[i][1].image) / std::sqrt(2.0);
-        double p = relMae(ours[i][0].image, ours[i][1].image) / std::sqrt(2.0);
+        double c = benchRelMae(cycles[i][0].image, cycles[i][1].image) / std::sqrt(2.0);
+        double p = benchRelMae(ours[i][0].image, ours[i][1].image) / std::sqrt(2.0);
         std::printf("| %d | %.4f | %.4f | %.2f |\n", o.spp[i], c, p, p / c);
     }
     const double pixels = double(o.size) * double(o.size);
@@ -267,7 +254,7 @@ void run(const BenchOptions& o) {
         "implementations, Blender's Principled against pbrview's Disney lobes, Cycles' "
         "tessellated sphere, and both renders' noise; a mirrored or turned environment gives "
         "~1)\n",
-        o.spp.back(), relMae(cycles.back()[0].image, ours.back()[0].image));
+        o.spp.back(), benchRelMae(cycles.back()[0].image, ours.back()[0].image));
 }
 
 std::vector<int> parseSppList(const std::string& text) {

@@ -14,7 +14,6 @@
 #include "cli/bench.h"
 #include "core/error.h"
 #include "core/scene.h"
-#include "diff/diff_metrics.h"
 #include "trace/tracer.h"
 
 namespace pbr::cli {
@@ -55,12 +54,6 @@ struct CaseResult {
     double secondsToTarget = 0.0;
     double relMaeAt64 = 0.0;
 };
-
-double relMae(const Image& test, const Image& reference) {
-    diff::DiffSettings settings;
-    settings.metric = diff::Metric::RelMae;
-    return diff::compareImages(test, reference, settings).relMae;
-}
 
 CaseResult runCase(const BenchOptions& o, const std::string& model) {
     CaseResult result;
@@ -129,7 +122,7 @@ CaseResult runCase(const BenchOptions& o, const std::string& model) {
         start = Clock::now();
         tracer.addSamples(next);
         renderSeconds += secondsSince(start);
-        double error = relMae(tracer.image(), reference);
+        double error = benchRelMae(tracer.image(), reference);
         std::printf("  %8d %10.4f %10.5f\n", tracer.samplesPerPixel(), renderSeconds, error);
         if (tracer.samplesPerPixel() == 64) result.relMaeAt64 = error;
         if (error <= o.target && result.sppToTarget == 0) {

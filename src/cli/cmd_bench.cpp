@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "cli/bench.h"
+#include "diff/diff_metrics.h"
 
 namespace pbr::cli {
 
@@ -27,6 +28,12 @@ std::string benchMachineLine() {
     std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
     return "machine: " + model + ", " + std::to_string(std::thread::hardware_concurrency()) +
            " hardware threads; date: " + date;
+}
+
+double benchRelMae(const Image& test, const Image& reference) {
+    diff::DiffSettings settings;
+    settings.metric = diff::Metric::RelMae;
+    return diff::compareImages(test, reference, settings).relMae;
 }
 
 namespace {
