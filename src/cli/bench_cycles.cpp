@@ -195,10 +195,10 @@ void run(const BenchOptions& o) {
     const std::string version = blenderVersion(o);
     const int threads = trace::resolveThreadCount(o.threads);
     std::printf(
-        "pbrview bench cycles\n%s\n%s; threads: %d; %dx%d; %s, %s environment, camera distance "
-        "4.2, fov 30\n",
-        benchMachineLine().c_str(), version.c_str(), threads, o.size, o.size, o.material.c_str(),
-        o.environment.c_str());
+        "pbrview bench cycles\n%s\n%s; threads: %d; pbrview's tracer kernel: %s; %dx%d; %s, %s "
+        "environment, camera distance 4.2, fov 30\n",
+        benchMachineLine().c_str(), version.c_str(), threads, trace::tracerKernelIsa(), o.size,
+        o.size, o.material.c_str(), o.environment.c_str());
 
     fs::path dir = o.outDir.empty() ? fs::temp_directory_path() /
                                           ("pbrview_bench_cycles_" + std::to_string(getpid()))

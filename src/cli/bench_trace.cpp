@@ -161,9 +161,10 @@ void run(const BenchOptions& o) {
     // Line-buffered, so that a long run shows its progress when piped to a file.
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     std::printf(
-        "pbrview bench trace\n%s\nthreads: %d; %dx%d; red_plastic, studio environment, "
-        "camera distance 4.2, fov 30\n",
-        benchMachineLine().c_str(), trace::resolveThreadCount(o.threads), o.size, o.size);
+        "pbrview bench trace\n%s\nthreads: %d; tracer kernel: %s; %dx%d; red_plastic, studio "
+        "environment, camera distance 4.2, fov 30\n",
+        benchMachineLine().c_str(), trace::resolveThreadCount(o.threads), trace::tracerKernelIsa(),
+        o.size, o.size);
     std::vector<CaseResult> results;
     for (const std::string& model : o.models) results.push_back(runCase(o, model));
     std::printf(

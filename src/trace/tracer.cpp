@@ -27,12 +27,28 @@ struct FilmContext {
     Background background;
 };
 
+// The tile loop, with the whole path inlined into it (flatten), is compiled twice: for
+// x86-64-v3 (AVX2, FMA, BMI2: most x86 CPUs since 2013-2015) and for the baseline x86-64 the
+// build targets, and the dynamic loader picks one by the CPU (GCC's target_clones, an ifunc).
+// FMA contracts a * b + c into one rounding, so an x86-64-v3 machine's images differ from a
+// baseline machine's in the last bits; each machine is still deterministic for a seed whatever
+// the thread count. Canonical sphere scene, paths per CPU second: +7% (README, bench trace).
+// Functions it does not inline (Embree's, MeshGeometry's out-of-line calls) keep the baseline
+// code, so no instruction the CPU lacks can be reached from the other clone.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__)
+#define PBR_TRACE_HAS_CLONES 1
+#define PBR_TRACE_KERNEL [[gnu::target_clones("arch=x86-64-v3", "default"), gnu::flatten]]
+#else
+#define PBR_TRACE_KERNEL
+#endif
+
 // kPacket: camera rays per intersectPacket call (1: intersect() ray by ray, the sphere's way;
 // MeshGeometry::kCameraRaysPerPacket).
 template <int kPacket, class Geometry>
-void renderTile(const PathIntegrator<Geometry>& integrator, const FilmContext& film, int tileX,
-                int tileY, int sampleBegin, int sampleEnd, glm::dvec3* rgb, double* lum,
-                double* lumSq, double* coverage) {
+PBR_TRACE_KERNEL void renderTile(const PathIntegrator<Geometry>& integrator,
+                                 const FilmContext& film, int tileX, int tileY, int sampleBegin,
+                                 int sampleEnd, glm::dvec3* rgb, double* lum, double* lumSq,
+                                 double* coverage) {
     const int x0 = tileX * kTileSize, y0 = tileY * kTileSize;
     const int x1 = std::min(x0 + kTileSize, film.width), y1 = std::min(y0 + kTileSize, film.height);
     for (int y = y0; y < y1; ++y) {
@@ -113,6 +129,16 @@ void renderTile(const PathIntegrator<Geometry>& integrator, const FilmContext& f
 }
 
 }  // namespace
+
+const char* tracerKernelIsa() {
+#ifdef PBR_TRACE_HAS_CLONES
+    // The same test as the clones' resolver.
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("x86-64-v3") ? "x86-64-v3" : "baseline";
+#else
+    return "baseline";
+#endif
+}
 
 int resolveThreadCount(int threads) {
     if (threads > 0) return threads;

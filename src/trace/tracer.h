@@ -77,4 +77,8 @@ Image renderTrace(const Scene& scene, const TraceOptions& options);
 // The number of worker threads `threads` (0 = hardware) resolves to.
 int resolveThreadCount(int threads);
 
+// Which build of the tile loop this CPU runs (tracer.cpp, PBR_TRACE_KERNEL): "x86-64-v3" or
+// "baseline", for benchmark reports.
+const char* tracerKernelIsa();
+
 }  // namespace pbr::trace
