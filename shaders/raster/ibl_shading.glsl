@@ -12,8 +12,8 @@
 //     one, gave way to [6]: matte_white relMAE studio 0.048 -> 0.011.)
 // [6] Burley's diffuse lobe is a polynomial in l.v and (1 - NoL)^5: its integral is a sum of
 //     baked moments of the environment (shared/diffuse_moments.glsl); the HK lobe is read
-//     through the same maps by its NoL profile, sheen as a prefiltered lobe matched to its
-//     centroid (sheenRadiance).
+//     through the same maps by its NoL profile, sheen as three prefiltered reads along the far
+//     horizon (sheenRadiance).
 // Includers define msTableTexel and include shared/bsdf.glsl first. PBR_NO_CLEARCOAT and
 // PBR_NO_TRANSMISSION leave out those lobes' code for materials without them (llvmpipe
 // executes both sides of a branch; raster/renderer.cpp compiles one program per variant).
@@ -147,42 +147,27 @@ vec3 subsurfaceDiffuseRadiance(DiffuseMoments m, float NoV, float perceptualRoug
            (lutAlbedo / (1.0f + (2.0f / 3.0f) * g));
 }
 
-// The sheen lobe (evalSheen, (1 - LoH)^5 NoL) per unit albedo, read from the prefiltered chain
-// as a GGX lobe about a direction beside its centroid. Its NoL-weighted mean direction
-// (sheenCentroid) is 0.88 long (quadrature: 0.879 at NoV 0.05, 0.868 at 0.5, 0.796 at 0.9), a
-// lobe far narrower than the cosine lobe of one irradiance read about it (mean cosine 2/3), which
-// the earlier read was: relMAE of velvet's sheen alone (baseColor 0, sheenTint 0, specular 0)
-// against 2048-spp traces, studio/outdoor, 0.707/0.314. The prefiltered lobe D(h) NoL about d
-// has mean cosine 0.918/0.867/0.815 at perceptual roughness 0.4/0.5/0.6, so the read takes the
-// roughness whose mean cosine is the centroid's length, linear through those points
-// (kSheenRoughness + kSheenRoughnessSlope (|c| - 0.867)): 0.368/0.119 (a fixed 0.3/0.4/0.45/0.5/
-// 0.65/0.8: 0.561/0.191, 0.414/0.121, 0.383/0.114, 0.377/0.118, 0.508/0.185, 0.588/0.246).
-// The direction leans from the centroid toward the horizon, its normal part scaled by
-// kSheenCentroidNormalScale: the centroid averages directions spread in azimuth along the far
-// horizon, which shortens its tangent part, while a lobe about d keeps its mass around d. Whole
-// velvet relMAE studio/outdoor (was 0.0894/0.0610): scale 1 0.0527/0.0221, 0.8 0.0424/0.0218,
-// 0.7 0.0394/0.0225, 0.6 0.0389/0.0242; at 0.7, kSheenRoughness 0.4 0.0488/0.0254 and 0.6
-// 0.0501/0.0310. A linear lobe a + b_n NoL + b_t (t.l) matching the same moments through E0 and
-// M0 measured 1.205/0.181 on the sheen alone: it weighs the side horizons, where the sheen is
-// ~0, as much as the far one. Re-fitted after the grazing B read's roughness (grazingLobeRadiance;
-// velvet 0.0376/0.0214 at 0.5 / 0.7, 2-6% dark on every studio NoV ring, its sheen alone against
-// a 2048-spp trace 0.72-0.85x): (kSheenRoughness, kSheenCentroidNormalScale) (0.5, 0.6)
-// 0.0404/0.0229, (0.5, 0.8) 0.0383/0.0209, (0.45, 0.7) 0.0464/0.0213, (0.55, 0.7) 0.0352/0.0245,
-// (0.6, 0.7) 0.0396/0.0292, (0.51, 0.75) 0.0367/0.0213, (0.52, 0.7) 0.0357/0.0223, (0.52, 0.8)
-// 0.0369/0.0214, (0.53, 0.7) 0.0352/0.0229, (0.53, 0.75) 0.0356/0.0223, (0.54, 0.8)
-// 0.0365/0.0225, (0.54, 0.85) 0.0380/0.0223, (0.56, 0.85) 0.0386/0.0236; kSheenRoughnessSlope
-// -1 / -3 at (0.5, 0.7) 0.0384/0.0214, 0.0372/0.0216. (0.52, 0.75): 0.0360/0.0217, the studio
-// gain whose outdoor cost stays within 0.001 of the table before (0.0212). Only velvet has sheen.
-// The chain's uniform environment gives 1: the furnace is unchanged.
-const float kSheenRoughness = 0.52f;
-const float kSheenRoughnessSlope = -1.96f;
-const float kSheenCentroidNormalScale = 0.75f;
+// The sheen lobe (evalSheen, (1 - LoH)^5 NoL) per unit albedo: three prefiltered reads along the
+// far horizon (sheenReads, shared/diffuse_moments.glsl, fitted to the lobe alone). The one read
+// it replaces, a GGX lobe of roughness 0.52 - 1.96 (|c| - 0.867) about 0.75 c_n N + c_t T for the
+// NoL-weighted centroid c (c_n, c_t), left velvet 2-4% dark on every studio NoV ring below 0.9:
+// a round lobe cannot hold the crescent, and its mass below the horizon reads light the sheen
+// never sees. Brute force (1024 directions of the hemisphere per pixel, weighted by the lobe, at
+// level 1) gave relMAE studio/outdoor 0.0151/0.0105, what any read of the sheen can reach; the
+// one read 0.0360/0.0217, two reads at +-azimuth (the same fit) 0.0276/0.0173, the three here
+// 0.0250/0.0152 (furnace 0.0021 in every case: the chain's uniform environment gives 1). With
+// the 8192-spp references; the sheen alone (baseColor 0, sheenTint 0, specular 0, which keeps
+// Schlick's grazing part B) against a 4096-spp trace 0.2544 -> 0.1494. Only velvet has sheen
+// (PBR_NO_SHEEN drops this for every other preset).
 vec3 sheenRadiance(vec3 N, vec3 T, vec3 V, float NoV) {
-    vec3 toward = towardView(N, T, V, NoV);
-    vec2 c = sheenCentroid(NoV);
-    float roughness = kSheenRoughness + kSheenRoughnessSlope * (length(c) - 0.867f);
-    return prefilteredRadiance(normalize(kSheenCentroidNormalScale * c.x * N + c.y * toward),
-                               roughness);
+    SheenReads s = sheenReads(NoV);
+    vec3 away = -towardView(N, T, V, NoV);
+    vec3 centre = cos(s.elevation) * away + sin(s.elevation) * N;
+    vec3 along = cos(s.elevation) * cos(s.azimuth) * away + sin(s.elevation) * N;
+    vec3 across = cos(s.elevation) * sin(s.azimuth) * cross(N, away);
+    vec3 sides = prefilteredRadiance(along + across, s.roughness) +
+                 prefilteredRadiance(along - across, s.roughness);
+    return mix(0.5f * sides, prefilteredRadiance(centre, s.roughness), s.centreWeight);
 }
 
 // Texture coordinates of the LUTs' layout (lut_integrands.glsl): NoV at texel centres, rows at
@@ -793,8 +778,8 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // x: sheen albedo (the same in every row), w: the Burley albedo's Fw-weighted part.
     vec4 coatLut = texture(uCoatLut, lutCoord(NoV, p.perceptualRoughness));
 
-    // Diffuse: Burley's and the HK lobe from the moments [6]; sheen as its albedo x a
-    // prefiltered lobe beside its centroid.
+    // Diffuse: Burley's and the HK lobe from the moments [6]; sheen as its albedo x three
+    // prefiltered reads along the far horizon.
 #ifdef PBR_ISOTROPIC
     vec4 dfgDiffuse = dfg;
 #else

@@ -80,11 +80,33 @@ FN float subsurfaceProfileSlope(float NoV, float perceptualRoughness) {
            (0.0971f - 0.4335f * r) * NoV * NoV;
 }
 
-// The sheen lobe (evalSheen: (1 - LoH)^5) peaks where l is opposite v, so it sees the
-// environment behind the surface, near the far horizon: its NoL-weighted centroid, in (n, t)
-// with t the unit tangent toward v, is about (0.46 - 0.17 NoV, -0.77) (a fit to quadrature,
-// 59 degrees from n at grazing view, 68 at NoV 0.9; the test measures it). The raster reads
-// the irradiance along it.
-FN vec2 sheenCentroid(float NoV) { return vec2(0.46f - 0.17f * NoV, -0.77f); }
+// The sheen lobe (evalSheen: (1 - LoH)^5, LoH^2 = (1 + l.v) / 2) is a function of l.v alone, a
+// round lobe about -v (0.09 of its peak at 45 degrees from it), which lies below the horizon for
+// every view: what the horizon leaves of it, weighted by NoL, is a crescent along the far horizon,
+// spread in azimuth. The raster reads it as three prefiltered lobes (D(h) NoL about each
+// direction, the chain's levels blended as prefilteredLod does), all at `elevation` above the far
+// horizon (in the plane of n and -v's tangent), the centre one there and two at +-`azimuth` about
+// n from it, sharing 1 - centreWeight. Each parameter is linear in NoV: a least-squares line
+// through the per-NoV minima (NoV 0.05 to 0.95 in steps of 0.1, grids of 0.02 in elevation, 0.025
+// in azimuth, 0.05 in lod, 0.05 in weight) of the L1 distance between the normalised lobe and the
+// reads' mixture over the sphere (the reads' mass below the horizon counts as error). The distance
+// (out of 2) is 0.34-0.45 for NoV <= 0.85, 0.58 at 0.95 (11% of the reads' mass lies below the
+// horizon); one read about the centroid, as before, 0.51-0.78 and 0.93
+// (DiffuseMoments.SheenReadsFitTheLobe measures it). The level fraction
+// sqrt(roughness) (prefilteredLod) is what is linear: 3.54 - 0.57 NoV of the chain's 5 levels.
+struct SheenReads {
+    float elevation;     // radians above the horizon, on the side away from v
+    float azimuth;       // radians about n between the centre read and each side read
+    float roughness;     // perceptual roughness of the three prefiltered reads
+    float centreWeight;  // the centre read's share; the side reads take half the rest each
+};
+FN SheenReads sheenReads(float NoV) {
+    SheenReads s;
+    s.elevation = 0.471f - 0.222f * NoV;
+    s.azimuth = 0.392f + 0.167f * NoV;
+    s.roughness = sqr(0.7082f - 0.1146f * NoV);
+    s.centreWeight = 0.5f - 0.12f * NoV;
+    return s;
+}
 
 #endif  // PBR_SHARED_DIFFUSE_MOMENTS_GLSL

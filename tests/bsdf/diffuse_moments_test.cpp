@@ -1,6 +1,7 @@
 // Burley's diffuse lobe as the moment sum of shared/diffuse_moments.glsl (what the rasterizer
 // shades from the baked moment cubes): the expansion against Fd_Burley on single directions, the
 // uniform environment's moments and albedo against quadratures of the shared lobe.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -126,26 +127,66 @@ TEST(DiffuseMoments, SubsurfaceProfileSlopeFitsTheHkCentroid) {
     EXPECT_LT(worst, 0.07);
 }
 
-TEST(DiffuseMoments, SheenCentroidFitsTheLobe) {
-    double worst = 0.0;
-    for (float mu : {0.05f, 0.1f, 0.2f, 0.4f, 0.6f, 0.8f, 0.9f}) {
-        glm::dvec3 sums = lobeCentroidSums(
-            [&](glm::vec3 wo, glm::vec3 wi) {
-                float LoH = saturate(glm::dot(wi, glm::normalize(wo + wi)));
-                return double(evalSheen(glm::vec3(1.0f), LoH).x);
-            },
-            mu);
-        glm::vec2 fit = sheenCentroid(mu);
-        double angle = std::atan2(-sums.z, sums.y);
-        double fitAngle = std::atan2(-double(fit.y), double(fit.x));
-        std::printf("NoV %.2f centroid angle %.1f fit %.1f degrees\n", double(mu),
-                    angle * 180.0 / M_PI, fitAngle * 180.0 / M_PI);
-        worst = std::max(worst, std::abs(angle - fitAngle) * 180.0 / M_PI);
+// A read of the raster's prefiltered chain at perceptual roughness r as a lobe in c = d.l about
+// its direction d: level i holds D(h) NoL with h between d and l and alpha (i / 5)^4, normalised
+// over the sphere, and lod sqrt(r) 5 blends the two levels about it linearly
+// (raster/ibl_shading.glsl: prefilteredLod, prefilterLevelAlpha; environment_maps.h). Levels 2
+// to 5 only (the sheen's reads blend levels 3 and 4): the grid below resolves alpha >= 0.026.
+struct ChainRead {
+    double norms[6] = {};
+    ChainRead() {
+        for (int i = 2; i <= 5; ++i)
+            norms[i] = integrateSphere([&](glm::vec3 l) { return level(l.z, i); }, 512, true);
     }
-    std::printf("worst sheen direction error %.2f degrees\n", worst);
-    // Measured worst 0.74 degrees (NoV 0.9; the lobe's direction runs from 59 to 69 degrees
-    // off n, away from v; the Burley dominant direction it replaced leaned toward v).
-    EXPECT_LT(worst, 1.0);
+    static double level(double c, int i) {
+        if (c <= 0.0) return 0.0;
+        float alpha = float(std::pow(i / 5.0, 4.0));
+        return double(D_GGX(float(std::sqrt(0.5 + 0.5 * c)), alpha)) * c;
+    }
+    double operator()(double c, float roughness) const {
+        double lod = std::clamp(std::sqrt(double(roughness)) * 5.0, 2.0, 5.0);
+        int i = std::min(int(lod), 4);
+        double f = lod - i;
+        return (1.0 - f) * level(c, i) / norms[i] + f * level(c, i + 1) / norms[i + 1];
+    }
+};
+
+TEST(DiffuseMoments, SheenReadsFitTheLobe) {
+    ChainRead chain;
+    double worst = 0.0;
+    for (float mu : {0.05f, 0.2f, 0.4f, 0.6f, 0.8f, 0.9f}) {
+        glm::vec3 wo(std::sqrt(1.0f - mu * mu), 0.0f, mu);
+        auto sheen = [&](glm::vec3 wi) {
+            if (wi.z <= 0.0f) return 0.0;
+            float LoH = saturate(glm::dot(wi, glm::normalize(wo + wi)));
+            return double(evalSheen(glm::vec3(1.0f), LoH).x) * wi.z;
+        };
+        double albedo = integrateSphere(sheen, 256, false);
+        // The reads of sheenRadiance, with n = z and the tangent toward v = x.
+        SheenReads s = sheenReads(mu);
+        float ce = std::cos(s.elevation), se = std::sin(s.elevation);
+        glm::vec3 centre(-ce, 0.0f, se);
+        glm::vec3 side1(-ce * std::cos(s.azimuth), ce * std::sin(s.azimuth), se);
+        glm::vec3 side2(side1.x, -side1.y, se);
+        double distance = integrateSphere(
+            [&](glm::vec3 wi) {
+                double reads = s.centreWeight * chain(glm::dot(centre, wi), s.roughness) +
+                               0.5 * (1.0 - s.centreWeight) *
+                                   (chain(glm::dot(side1, wi), s.roughness) +
+                                    chain(glm::dot(side2, wi), s.roughness));
+                return std::abs(sheen(wi) / albedo - reads);
+            },
+            256, false);
+        std::printf("NoV %.2f L1 distance of the reads to the sheen lobe %.3f\n", double(mu),
+                    distance);
+        worst = std::max(worst, distance);
+    }
+    std::printf("worst L1 distance %.3f\n", worst);
+    // Measured 0.339 (NoV 0.05) to 0.486 (NoV 0.9, the worst), out of 2 for disjoint lobes; the
+    // fit's own quadrature agrees within 0.001. The single read about the centroid that these
+    // replaced measured 0.51-0.78 at NoV 0.05-0.85; the same reads mirrored to the near side
+    // measured 1.98, lowered below the horizon by their elevation 1.79.
+    EXPECT_LT(worst, 0.5);
 }
 
 }  // namespace
