@@ -157,8 +157,10 @@ vec3 subsurfaceDiffuseRadiance(DiffuseMoments m, float NoV, float perceptualRoug
 // one read 0.0360/0.0217, two reads at +-azimuth (the same fit) 0.0276/0.0173, the three here
 // 0.0250/0.0152 (furnace 0.0021 in every case: the chain's uniform environment gives 1). With
 // the 8192-spp references; the sheen alone (baseColor 0, sheenTint 0, specular 0, which keeps
-// Schlick's grazing part B) against a 4096-spp trace 0.2544 -> 0.1494. Only velvet has sheen
-// (PBR_NO_SHEEN drops this for every other preset).
+// Schlick's grazing part B) against a 4096-spp trace 0.2544 -> 0.1494; velvet under sunset, which
+// no fit saw, against a 4096-spp trace 0.0257 -> 0.0175. Only velvet has sheen (PBR_NO_SHEEN
+// drops this for every other preset); its 720p frame pays +2-13% CPU for the two extra reads
+// (bench raster against the parent's shaders, three runs).
 vec3 sheenRadiance(vec3 N, vec3 T, vec3 V, float NoV) {
     SheenReads s = sheenReads(NoV);
     vec3 away = -towardView(N, T, V, NoV);
