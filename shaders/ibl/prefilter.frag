@@ -93,11 +93,6 @@ vec4 tailTerm(vec3 N, vec3 T, vec3 B, float halfWidth, float alpha, vec3 d, int 
 // weighted by max(NoL, 0) (its children there weigh below D(45 degrees) 2 rho, ~1e-5 of the
 // lobe). Runs, not a test per coarse texel: llvmpipe runs both sides of an if and skips only a
 // loop that no lane enters. Level 2 against the full sum: environment_maps.h.
-#define COARSE_SIZE 16
-layout(std140, binding = 3) uniform CoarseTableBlock {
-    vec4 radiance[6 * COARSE_SIZE * COARSE_SIZE];   // (children's mean radiance, solid angle)
-    vec4 centroids[6 * COARSE_SIZE * COARSE_SIZE];  // (children's luminance centroid, 0)
-} uCoarse;
 const float kCoarseChord = 0.045f;  // 0.0442: half a coarse texel's diagonal at a face's centre
 
 vec4 hierarchicalTail(vec3 N, vec3 T, vec3 B, float halfWidth, float alpha) {

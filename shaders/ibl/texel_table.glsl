@@ -55,16 +55,38 @@ TableRow tableRow(TableFace f, int j) {
 // again). One loop per row over these columns replaced per-run bounding cones (four loops of
 // eight texels per row, each read from a texture): llvmpipe pays for every loop it enters about
 // as much as for four texels it visits, and leaves a loop only when all its lanes have.
-ivec2 aboveHorizon(vec3 N, TableRow row) {
+// n: the row's length (uTableSize, or COARSE_SIZE for a coarse row).
+ivec2 aboveHorizonOf(vec3 N, TableRow row, int n) {
     float N0 = dot(N, row.d0);
     float Nx = dot(N, row.dx);
-    if (Nx == 0.0f) return N0 > 0.0f ? ivec2(0, uTableSize) : ivec2(0);
-    float crossing = clamp(-N0 / Nx, -1.0f, float(uTableSize) + 1.0f);
-    return Nx > 0.0f ? ivec2(max(int(floor(crossing)), 0), uTableSize)
-                     : ivec2(0, min(int(floor(crossing)) + 2, uTableSize));
+    if (Nx == 0.0f) return N0 > 0.0f ? ivec2(0, n) : ivec2(0);
+    float crossing = clamp(-N0 / Nx, -1.0f, float(n) + 1.0f);
+    return Nx > 0.0f ? ivec2(max(int(floor(crossing)), 0), n)
+                     : ivec2(0, min(int(floor(crossing)) + 2, n));
 }
+ivec2 aboveHorizon(vec3 N, TableRow row) { return aboveHorizonOf(N, row, uTableSize); }
 
 // Entry k of block b (b dynamically uniform, as GLSL 4.00 requires for block arrays).
 vec4 tableEntry(int b, int k) { return uTable[b].radiance[k]; }
+
+// The coarse table (environment_maps.cpp, makeCoarseTable): 16^2 per face, each texel the sum of
+// its 2x2 children in the 32^2 texel table (texel_table.frag's uChildSums), for the sums that
+// take a far texel as one term (prefilter.frag's hierarchicalTail, irradiance.frag).
+#define COARSE_SIZE 16
+layout(std140, binding = 3) uniform CoarseTableBlock {
+    vec4 radiance[6 * COARSE_SIZE * COARSE_SIZE];   // (children's mean radiance, solid angle)
+    vec4 centroids[6 * COARSE_SIZE * COARSE_SIZE];  // (children's luminance centroid, 0)
+} uCoarse;
+
+// Coarse row j of face f: texel i's centre direction is d0 + i dx (unnormalised, as TableRow).
+TableRow coarseRow(TableFace f, int j) {
+    float m = float(COARSE_SIZE);
+    TableRow row;
+    row.d0 = f.centre + (1.0f / m - 1.0f) * f.du + ((2.0f * float(j) + 1.0f) / m - 1.0f) * f.dv;
+    row.dx = (2.0f / m) * f.du;
+    row.block = 0;
+    row.start = (f.face * COARSE_SIZE + j) * COARSE_SIZE;
+    return row;
+}
 
 #endif  // PBR_IBL_TEXEL_TABLE_GLSL

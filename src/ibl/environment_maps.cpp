@@ -424,8 +424,16 @@ EnvironmentMaps IblBaker::bake(const Image& equirect, const IblSettings& setting
 
     // 3. Irradiance / pi and the diffuse moments, in one sum.
     const TexelTable& irradianceTable = tableOfSize(settings.irradianceSourceSize);
+    const bool coarseIrradiance =
+        settings.hierarchicalIrradiance && irradianceTable.size == 2 * kCoarseSize;
+    if (coarseIrradiance && !coarseTable)
+        coarseTable =
+            makeCoarseTable(texelTable_, maps.cube.id(), mipOfSize(settings.cubeSize, kCoarseSize));
     irradiance_.use();
     useTexelTable(irradiance_, irradianceTable);
+    irradiance_.set("uCoarseSum", coarseIrradiance ? 1 : 0);
+    if (coarseIrradiance)
+        glBindBufferRange(GL_UNIFORM_BUFFER, 3, coarseTable->blocks.id(), 0, kCoarseBlockBytes);
     drawFaceAtlas(fbo.id(),
                   {maps.irradiance.id(), maps.diffuseMoments[0].id(), maps.diffuseMoments[1].id()},
                   0, settings.irradianceSize, irradiance_);

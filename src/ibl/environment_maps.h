@@ -43,11 +43,23 @@ struct IblSettings {
     // (tests/ibl, studio and outdoor), level 2 about half the CPU time.
     bool hierarchicalTail = true;
     float tailRefineMargin = 0.0f;
-    int irradianceSize = 16;
+    // 32^2 faces (5.6 -> 2.8 degree texels): the bilinear read of a 16^2 face lies above E(n)'s
+    // kink where a small light sets (max(NoL, 0) is convex, a chord over it is too high): a
+    // bright band across the studio sphere's diffuse. Table relMAE studio at 16/32/64:
+    // matte_white 0.0101/0.0065/0.0056, skin 0.0283/0.0252/0.0244, red_plastic
+    // 0.0416/0.0396/0.0392, rubber 0.0237/0.0223/0.0220, every other cell within 0.0003 (the
+    // sheen's before its three reads: 0.0360/0.0332/0.0325). The same reads per pixel; the
+    // bake's irradiance pass (bench raster --stages, load 2-4) 28-32 ms at 16^2, 99-121 ms at
+    // 32^2 over every texel, 38-45 ms at 32^2 with hierarchicalIrradiance.
+    int irradianceSize = 32;
     // Irradiance sums every texel of the cube mip of this face size (irradiance.frag); a 32^2 mip
     // has 3.6 degree texels, far below the cosine kernel's width. (16^2 was measured at a 35%
     // worst error on the studio map, against 7% for 32^2: its lights sit near some horizon.)
     int irradianceSourceSize = 32;
+    // The irradiance sum over the coarse table (irradiance.frag's addCoarseSum: a far texel's 2x2
+    // children as one term at their luminance centroid, the horizon's band child by child),
+    // where irradianceSourceSize is the coarse table's children (32^2); false: every texel.
+    bool hierarchicalIrradiance = true;
 };
 
 // Perceptual roughness of prefiltered level `level` of `levels`: (level / (levels - 1))^2, the

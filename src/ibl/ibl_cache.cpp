@@ -195,7 +195,8 @@ Hash128 iblCacheKey(const Image& equirect, const IblSettings& settings) {
                         settings.tailSourceSize,
                         settings.irradianceSize,
                         settings.irradianceSourceSize,
-                        settings.hierarchicalTail ? 1 : 0};
+                        settings.hierarchicalTail ? 1 : 0,
+                        settings.hierarchicalIrradiance ? 1 : 0};
     hasher.add(ints, sizeof ints);
     const float floats[] = {settings.prefilterExactRoughness, settings.prefilterTailRoughness,
                             settings.tailRefineMargin};

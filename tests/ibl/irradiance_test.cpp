@@ -71,10 +71,11 @@ TEST(Irradiance, GpuCubeMatchesBruteForce) {
                         double(ref.z), double(e));
             worst = std::max(worst, e);
         }
-        // Measured worst: 0.034 (studio's dark -Y face: the 32^2 source mip spreads its lights
-        // by up to 3.6 degrees, and the cube holds half floats); Monte Carlo with 256 samples
-        // was off by 0.70 here.
-        EXPECT_LT(worst, 0.05f) << name;
+        // Measured worst: 0.0105 (studio's dark -Y face: the 32^2 source mip spreads its lights
+        // by up to 3.6 degrees, and the cube holds half floats; 0.034 with 16^2 faces, whose
+        // centre texels lie further from the face's centre); Monte Carlo with 256 samples was
+        // off by 0.70 here.
+        EXPECT_LT(worst, 0.02f) << name;
     }
 }
 
@@ -127,14 +128,15 @@ TEST(Irradiance, DiffuseMomentsMatchBruteForce) {
             worstMoment = std::max(worstMoment, eMoment);
             worstHorizonMoment = std::max(worstHorizonMoment, eHorizonMoment);
         }
-        // Measured worst (per E0's luminance, studio; outdoor 0.002/0.008/0.002): E_F 0.067,
-        // M0 0.039, M_F 0.067, at the faces whose horizon studio's small lights sit near: the
-        // 32^2 source mip moves a light by up to 1.8 degrees, and (1 - NoL)^5 weighs the
-        // horizon most. A missing map or a vector in the wrong frame is off by about the moment
-        // itself (E_F 0.1-0.3 of E0 on those faces, M0 0.5-1.2, M_F 0.05-0.3).
-        EXPECT_LT(worstHorizon, 0.08f) << name;
-        EXPECT_LT(worstMoment, 0.05f) << name;
-        EXPECT_LT(worstHorizonMoment, 0.08f) << name;
+        // Measured worst (per E0's luminance, studio; outdoor 0.001/0.002/0.001): E_F 0.021,
+        // M0 0.013, M_F 0.021 (0.067/0.039/0.067 with 16^2 faces), at the faces whose horizon
+        // studio's small lights sit near: the 32^2 source mip moves a light by up to 1.8
+        // degrees, and (1 - NoL)^5 weighs the horizon most. A missing map or a vector in the
+        // wrong frame is off by about the moment itself (E_F 0.1-0.3 of E0 on those faces, M0
+        // 0.5-1.2, M_F 0.05-0.3).
+        EXPECT_LT(worstHorizon, 0.04f) << name;
+        EXPECT_LT(worstMoment, 0.025f) << name;
+        EXPECT_LT(worstHorizonMoment, 0.04f) << name;
     }
 }
 
@@ -234,6 +236,55 @@ TEST(Prefilter, HierarchicalTailMatchesTheFullSum) {
             EXPECT_LT(mean, 4e-3);
             EXPECT_LT(worst, 0.015f);
         }
+    }
+}
+
+// The irradiance and moment cubes from the coarse table's sum (irradiance.frag's addCoarseSum)
+// against the sum over every texel of the 32^2 table, texel by texel over all six faces of both
+// shipped maps. The moments are compared relative to the irradiance's luminance at the same
+// texel, the scale the raster weighs them by.
+TEST(Irradiance, CoarseSumMatchesTheFullSum) {
+    auto context = gl::createHeadlessContext(gl::Backend::OSMesa);
+    ibl::IblBaker baker;
+    ibl::IblSettings full;
+    full.hierarchicalIrradiance = false;
+    ASSERT_TRUE(ibl::IblSettings{}.hierarchicalIrradiance);
+    for (const char* name : {"studio", "outdoor"}) {
+        Image env = loadEnvironment(name);
+        ibl::EnvironmentMaps a = baker.bake(env);
+        ibl::EnvironmentMaps b = baker.bake(env, full);
+        double diff = 0.0, total = 0.0;
+        float worst = 0.0f, worstMoment = 0.0f;
+        for (int face = 0; face < 6; ++face) {
+            Image fast = ibl::readCubeFace(a.irradiance.id(), face, 0);
+            Image exact = ibl::readCubeFace(b.irradiance.id(), face, 0);
+            Image fastM0 = ibl::readCubeFace(a.diffuseMoments[0].id(), face, 0);
+            Image exactM0 = ibl::readCubeFace(b.diffuseMoments[0].id(), face, 0);
+            Image fastMF = ibl::readCubeFace(a.diffuseMoments[1].id(), face, 0);
+            Image exactMF = ibl::readCubeFace(b.diffuseMoments[1].id(), face, 0);
+            for (int y = 0; y < exact.height; ++y)
+                for (int x = 0; x < exact.width; ++x) {
+                    glm::vec3 f(fast.at(x, y)), e(exact.at(x, y));
+                    diff += double(glm::length(f - e));
+                    total += double(glm::length(e));
+                    worst = std::max(worst, relativeError(f, e));
+                    float scale = std::max(shading::luminance(e), 1e-6f);
+                    float m = std::max(
+                        glm::length(fastM0.at(x, y) - exactM0.at(x, y)),
+                        glm::length(glm::vec3(fastMF.at(x, y)) - glm::vec3(exactMF.at(x, y))));
+                    worstMoment = std::max(worstMoment, m / scale);
+                }
+        }
+        double mean = diff / total;
+        std::printf(
+            "%s: irradiance mean relative difference %.2e, worst texel %.2e; moments' worst "
+            "%.2e\n",
+            name, mean, double(worst), double(worstMoment));
+        // Measured: studio mean 4.9e-4, worst texel 2.5e-3, moments 6.8e-3; outdoor 6.1e-4,
+        // 1.3e-3, 1.6e-3 (half-float rounding is ~5e-4 per texel). Twice the measured worst.
+        EXPECT_LT(mean, 1e-3) << name;
+        EXPECT_LT(worst, 5e-3f) << name;
+        EXPECT_LT(worstMoment, 0.014f) << name;
     }
 }
 
