@@ -239,7 +239,10 @@ const float kLobeTapSpread = 0.6f;
 // (-1, 0.07, 0.3) 1.4849, (-0.8, 0, 0.3) 1.4849, (-0.8, 0.07, 0.4) 1.4821, (-0.9, 0.07, 0.2)
 // 1.4790, rough_aluminium 0.1194/0.0682, (-0.9, 0.12, 0.3) 1.4769, copper 0.1924/0.0483,
 // red_plastic 0.0427/0.0247; (-0.9, 0.12, 0.2) 1.4763, no cell up by more than 0.001.
-const vec3 kLevelBlendBend = vec3(-0.9f, 0.12f, 0.2f);
+// Re-scanned in [2, 3) with the taps' lod spread and the across offset 0.25 below (red_plastic
+// studio from 0.0365 at 0.12): .y -0.6 0.0454 (copper studio 0.2269), -0.3 0.0402 (copper
+// 0.1944), 0.25 0.0362 (copper studio/outdoor 0.1671/0.0492), 0.4 0.0371 (0.1775/0.0532).
+const vec3 kLevelBlendBend = vec3(-0.9f, 0.25f, 0.2f);
 // What the isotropic lobe's error is (copper studio, relMAE 0.1924, 0.115 of it on the NoV
 // 0.6-0.8 rings of the key light's highlight; `pbr_reference rings`, and the signed difference
 // of raster and reference around the highlight): the raster's highlight is 15-40% too bright at
@@ -287,15 +290,29 @@ const vec3 kLevelBlendBend = vec3(-0.9f, 0.12f, 0.2f);
 // 0.25, but the copper frame already costs 1-3% more CPU than red_plastic's (its sharp taps on
 // the rim, more taps), so no metal variant has reads to spare for it.
 const vec3 kTapSpreadBump = vec3(0.1f, 0.0f, 0.0f);
-// Metals (PBR_NO_DIFFUSE: no diffuse lobe under the specular one) take a wider offset: what held
-// it at 0.15 was red_plastic's and car_paint's outdoor cells, and the only metal preset in
+// Metals had taken a wider offset than the rest (0.25 against 0.15; the only metal preset in
 // [2, 3) is copper: across .y 0.15/0.2/0.25/0.3/0.35 copper studio/outdoor 0.1834/0.0478,
-// 0.1786/0.0480, 0.1753/0.0485, 0.1754/0.0494, 0.1793/0.0508 (furnace 0.0008 throughout).
-#ifdef PBR_NO_DIFFUSE
+// 0.1786/0.0480, 0.1753/0.0485, 0.1754/0.0494, 0.1793/0.0508, furnace 0.0008 throughout), held
+// at 0.15 by red_plastic's and car_paint's outdoor cells. With the taps' lod spread
+// (kTapLodSpread) every material takes 0.25: .y 0.05/0.15/0.25/0.35/0.45 red_plastic
+// studio/outdoor 0.0387/0.0245, 0.0377/0.0245, 0.0365/0.0248, 0.0363/0.0255, 0.0409/0.0270
+// (car_paint outdoor +0.0013 at 0.35, +0.0036 at 0.45).
 const vec3 kAcrossBump = vec3(0.0f, 0.25f, 0.0f);
-#else
-const vec3 kAcrossBump = vec3(0.0f, 0.15f, 0.0f);
-#endif
+// The taps' lods spread about the bent lod inside [2, 3): tap i at x_i in [-1, 1] along the
+// major axis reads lod + kTapLodSpread 4 f (1 - f) (x_i^2 - mean x^2), so the central taps
+// read more of the sharp level and the outer ones more of the wide level, with the mean mix
+// (and the furnace) unchanged; |x^2 - mean x^2| <= 2/3 keeps every tap inside the interval
+// while kTapLodSpread <= 3/8.
+// It puts the two-level read's sharp peak where the lobe's core is and its skirt where its
+// tail is. red_plastic studio/outdoor, copper studio/outdoor by kTapLodSpread (across 0.15,
+// from 0.0416/0.0255, 0.1753/0.0485): -0.6 (outer taps sharper) 0.0536/0.0293, 0.2251/0.0575;
+// -0.3 0.0468/0.0271, 0.1983/0.0523; 0.3 0.0397/0.0245, 0.1682/0.0467; 0.6 0.0405/0.0244,
+// 0.1834/0.0472 (car_paint studio +0.0030); 1 0.0444/0.0258, 0.2113/0.0505; with
+// irradianceSize 32 (red_plastic studio from 0.0396): 0.2 0.0381, 0.3 0.0377, 0.4 0.0376
+// (copper 0.1673/0.0471, 0.1682/0.0467, 0.1711/0.0466). In the other intervals, +-0.3:
+// below 2 polished_gold studio +0.0013 / +0.0084, from 3 rough_aluminium outdoor +0.0012 /
+// studio +0.0148, so they keep one lod.
+const float kTapLodSpread = 0.3f;
 const int kMaxLobeTaps = 8;
 const float kLevelTaps = 5.0f;
 // lean: the lobe's axis is normalize(mix(N, R, lean)) (specularLean; 1 reads about R).
@@ -389,6 +406,7 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
     float lodFraction = fract(lod);
     lod += lodFraction * (1.0f - lodFraction) *
            (lod < 2.0f ? kLevelBlendBend.x : (lod < 3.0f ? kLevelBlendBend.y : kLevelBlendBend.z));
+    lodFraction = fract(lod);
     float levelAlpha = mix(minorAlpha, prefilterLevelAlpha(floor(lod)), t);
     float minorTaps = ceil(1.5f * spread / max(minorAlpha, 1e-4f));
     float levelTaps = min(ceil(1.5f * spread / max(levelAlpha, 1e-4f)), kLevelTaps);
@@ -422,10 +440,17 @@ vec3 reflectedLobeRadiance(vec3 N, vec3 T, vec3 B, vec3 V, float NoV, float alph
         float tanX = -tan(w);
         vec3 offAxis = envDirection(across) * (bump * acrossBump * 2.0f * minorAlpha);
         int paired = n - (n & 1);
+        float lodStep = (midInterval && !lowInterval ? kTapLodSpread : 0.0f) * 4.0f * lodFraction *
+                        (1.0f - lodFraction);
+        // Tap i at x = -1 + i dx; mean of x^2 over the taps (n + 1) / (3 (n - 1)).
+        float dx = 2.0f / (fn - 1.0f), x = -1.0f;
+        float lodCentre = lod - lodStep * (fn + 1.0f) / (3.0f * (fn - 1.0f));
         for (int i = 0; i < n; ++i) {
             wide += textureLod(uPrefiltered,
-                               envR + tanX * envAxis + (i < paired ? offAxis : vec3(0.0f)), lod)
+                               envR + tanX * envAxis + (i < paired ? offAxis : vec3(0.0f)),
+                               lodCentre + lodStep * x * x)
                         .rgb;
+            x += dx;
             tanX = (tanX + tanStep) / (1.0f - tanX * tanStep);
             offAxis = -offAxis;
         }
