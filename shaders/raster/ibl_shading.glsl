@@ -671,9 +671,10 @@ float anisotropicAlbedoRoughness(vec3 T, vec3 B, vec3 V, float alphaX, float alp
 
 // A rough GGX lobe, cut by the horizon and masked toward it, leans from R toward N: Frostbite's
 // fitted dominant direction [5, listing 22], lean = (1 - a)(sqrt(1 - a) + a) for GGX alpha a,
-// faded in between perceptual roughness 0.5 and 0.7 (the sharper lobes, read as ellipses, lost
-// accuracy with it). It is the direction of the F0 A part of the split sum alone: Schlick's
-// grazing B part is read apart (grazingLobeRadiance), so the lean is taken the whole way.
+// faded in from perceptual roughness 0.5 (the sharper lobes, read as ellipses, lost accuracy
+// with it; to 0.7 before the view weight below, now to 0.6). It is the direction of the F0 A
+// part of the split sum alone: Schlick's grazing B part is read apart (grazingLobeRadiance), so
+// the lean is taken the whole way.
 // Earlier, with one read for both parts, the lean was weighted by (F0 A / (F0 A + B))^2 and
 // taken half way (strength 1 / 0.75 / 0.5 then: rough_aluminium 0.181/0.112, 0.186/0.127,
 // 0.194/0.142; rubber 0.091/0.049, 0.086/0.053, 0.085/0.065; unweighted at every roughness,
@@ -682,9 +683,30 @@ float anisotropicAlbedoRoughness(vec3 T, vec3 B, vec3 V, float alphaX, float alp
 // 0.039/0.023): unweighted strength 0.5 rubber 0.054/0.049; 0.75 0.052/0.027; 1 rough_aluminium
 // 0.152/0.089, rubber 0.052/0.018, velvet 0.044/0.022; 1.25 rough_aluminium 0.149, rubber
 // studio 0.061, velvet studio 0.047.
-float specularLean(float alpha, float perceptualRoughness) {
+// The horizon's cut and the masking that the lean stands for grow toward grazing, and at V = N
+// the lobe is symmetric about R = N: the lean is weighted by 1 - NoV^2.5 (a fit, below), with
+// the fade's end at 0.6 so that the lean at grazing is the whole of Frostbite's. Of the presets
+// only rough_aluminium (0.6) reads its F0 A part through this lean inside the changed range
+// (skin, 0.5, has none; rubber, velvet and matte_white read it from the diffuse moments): table
+// relMAE studio/outdoor, was 0.1194/0.0682 (the fade 0.5-0.7, no view weight), with the weight
+// a (1 - NoV^k) at full strength: no view weight 0.1536/0.0475; a 1, k 1 / 1.5 / 2 / 2.5 / 3:
+// 0.1097/0.0832, 0.1115/0.0721, 0.1142/0.0638, 0.1173/0.0579, 0.1203/0.0540; a 0.9, k 2.5
+// 0.1141/0.0630; a 1.1, k 2 0.1174/0.0592; a 1.2, k 2 0.1214/0.0557; a 1.1, k 2 with
+// kHorizonShiftScale 1.15 / 1.35 0.1142/0.0640, 0.1221/0.0546; kLevelBlendBend.z 0 / 0.1 / 0.3
+// at a 1, k 2.5: 0.1209/0.0558, 0.1182/0.0567, 0.1183/0.0595. Under sunset, which no fit saw
+// (1024-spp trace, `pbrview compare`): 0.0999 -> 0.0852. Studio and outdoor pull apart along
+// every such family. A brute-force read of the lobe (1024 visible normals of the shared GGX on
+// a polar grid, weighted by G2 / G1 and the parts' Fresnel weights, each read at prefiltered
+// level 2; an experiment, 0.2218/0.0200 with 256) measured 0.0616/0.0123 for both parts,
+// 0.0622/0.0132 for the F0 A part alone (B as here) and 0.1188/0.0689 for B alone (the old
+// lean): what is left is the shape of the F0 A part's two-level read. Cheaper reads of the same
+// visible normals, each at the prefiltered level of its share's solid angle (filtered importance
+// sampling, as anisotropicLobeRadiance), did not come close: 8 / 16 / 32 / 64 taps 0.358/0.157,
+// 0.228/0.073, 0.208/0.057, 0.165/0.039.
+float specularLean(float alpha, float perceptualRoughness, float NoV) {
     float lean = (1.0f - alpha) * (sqrt(1.0f - alpha) + alpha);
-    return mix(1.0f, lean, smoothstep(0.5f, 0.7f, perceptualRoughness));
+    float atView = NoV * NoV * sqrt(NoV);  // NoV^2.5
+    return mix(1.0f, lean, smoothstep(0.5f, 0.6f, perceptualRoughness) * (1.0f - atView));
 }
 
 // The radiance of Schlick's grazing part B = int f_GGX(F = 1) (1 - VoH)^5 NoL of a rough lobe.
@@ -813,14 +835,14 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
                                   1.0f - min(p.alphaX, p.alphaY) / max(p.alphaX, p.alphaY));
     vec3 lobe = vec3(0.0f);
     if (lineWeight < 1.0f) {
-        float lean = specularLean(sqrt(p.alphaX * p.alphaY), p.perceptualRoughness);
+        float lean = specularLean(sqrt(p.alphaX * p.alphaY), p.perceptualRoughness, NoV);
         lobe = (1.0f - lineWeight) *
                reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy, lean);
     }
     if (lineWeight > 0.0f)
         lobe += lineWeight * anisotropicLobeRadiance(N, T, B, V, p.alphaX, p.alphaY, dRdx, dRdy);
 #else
-    float lean = specularLean(sqrt(p.alphaX * p.alphaY), p.perceptualRoughness);
+    float lean = specularLean(sqrt(p.alphaX * p.alphaY), p.perceptualRoughness, NoV);
     vec3 lobe = reflectedLobeRadiance(N, T, B, V, NoV, p.alphaX, p.alphaY, dRdx, dRdy, lean);
 #endif
     // Schlick's grazing part B lies beyond R toward the far horizon on rough lobes.
