@@ -32,7 +32,10 @@ struct FilmContext {
 // build targets, and the dynamic loader picks one by the CPU (GCC's target_clones, an ifunc).
 // FMA contracts a * b + c into one rounding, so an x86-64-v3 machine's images differ from a
 // baseline machine's in the last bits; each machine is still deterministic for a seed whatever
-// the thread count. Canonical sphere scene, paths per CPU second: +7% (README, bench trace).
+// the thread count. Paths per CPU second against the same code built for the baseline alone
+// (README, bench trace): +8-19% on the canonical sphere scene, most of it in the background's
+// environment lookups (`pbrview trace` of that scene: -8 to -18% CPU time, ~-3% with a
+// transparent background), +1-6% on the shader ball, where Embree's own code is most of a path.
 // Functions it does not inline (Embree's, MeshGeometry's out-of-line calls) keep the baseline
 // code, so no instruction the CPU lacks can be reached from the other clone.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__)
