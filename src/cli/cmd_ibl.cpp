@@ -46,7 +46,7 @@ const char* const kHelp =
     "               (L / (levels-1))^2, face size 128 >> L), face F in px nx py ny pz nz\n"
     "               (OpenGL order +X -X +Y -Y +Z -Z, texel row 0 = image top, the OpenGL\n"
     "               cube-map orientation).\n"
-    "  irradiance_<F>.exr  the irradiance cube the renderer uses, E(n) / pi, 16 x 16 faces.\n"
+    "  irradiance_<F>.exr  the irradiance cube the renderer uses, E(n) / pi, 32 x 32 faces.\n"
     "  irradiance_moment_<F>.exr, horizon_moment_<F>.exr  the moments that give Burley's\n"
     "               diffuse lobe (shared/diffuse_moments.glsl), per pi, of the radiance's\n"
     "               Rec.709 luminance lum(L), the irradiance's faces: RGB = the world vectors\n"
