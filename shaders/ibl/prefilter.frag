@@ -97,31 +97,21 @@ const float kCoarseChord = 0.045f;  // 0.0442: half a coarse texel's diagonal at
 
 vec4 hierarchicalTail(vec3 N, vec3 T, vec3 B, float halfWidth, float alpha) {
     vec4 tail = vec4(0.0f);
-    float m = float(COARSE_SIZE);
     float reach = kCoarseChord * (1.0f + uRefineWidth) * sqrt(3.0f);
     for (int face = 0; face < 6; ++face) {
       TableFace tf = tableFace(face);
       for (int j = 0; j < COARSE_SIZE; ++j) {
-        vec3 d0 = tf.centre + (1.0f / m - 1.0f) * tf.du +
-                  ((2.0f * float(j) + 1.0f) / m - 1.0f) * tf.dv;
-        vec3 dx = (2.0f / m) * tf.du;
-        float N0 = dot(N, d0), Nx = dot(N, dx);
+        TableRow row = coarseRow(tf, j);
+        vec3 d0 = row.d0, dx = row.dx;
         // Above the horizon, widened by one column (a coarse texel's children reach a quarter
         // of a column past its centre).
-        ivec2 span = ivec2(0, COARSE_SIZE);
-        if (Nx != 0.0f) {
-            float crossing = clamp(-N0 / Nx, -1.0f, m + 1.0f);
-            span = Nx > 0.0f ? ivec2(max(int(floor(crossing)), 0), COARSE_SIZE)
-                             : ivec2(0, min(int(floor(crossing)) + 2, COARSE_SIZE));
-        } else if (N0 <= 0.0f) {
-            span = ivec2(0);
-        }
+        ivec2 span = aboveHorizonOf(N, row, COARSE_SIZE);
         vec2 range = windowRange(d0, dx, N, T, B, uRefineWidth, reach, COARSE_SIZE);
         ivec2 refine = range.x > range.y ? ivec2(-1)
                                          : ivec2(max(int(ceil(range.x)) - 1, 0),
                                                  min(int(floor(range.y)) + 2, COARSE_SIZE));
         if (refine.x >= refine.y) refine = ivec2(-1);
-        int entry = (face * COARSE_SIZE + j) * COARSE_SIZE;
+        int entry = row.start;
         int start = span.x >= refine.x && span.x < refine.y ? refine.y : span.x;
         for (int x = start; x < span.y; x = x + 1 == refine.x ? refine.y : x + 1) {
             vec3 d = d0 + float(x) * dx;
