@@ -54,6 +54,19 @@ float relativeError(glm::vec3 a, glm::vec3 b) {
     return glm::length(a - b) / std::max(glm::length(b), 1e-6f);
 }
 
+// Texel-by-texel difference of a fast map against an exact one: the mean relative difference
+// (sum |f - e| / sum |e|) and the worst texel's relativeError.
+struct MapDifference {
+    double diff = 0.0, total = 0.0;
+    float worst = 0.0f;
+    void add(glm::vec3 f, glm::vec3 e) {
+        diff += double(glm::length(f - e));
+        total += double(glm::length(e));
+        worst = std::max(worst, relativeError(f, e));
+    }
+    double mean() const { return diff / total; }
+};
+
 TEST(Irradiance, GpuCubeMatchesBruteForce) {
     for (const char* name : {"studio", "outdoor"}) {
         Image env = loadEnvironment(name);
@@ -218,16 +231,12 @@ TEST(Prefilter, HierarchicalTailMatchesTheFullSum) {
         for (int face = 0; face < 6; ++face) {
             Image fast = ibl::readCubeFace(a.prefiltered.id(), face, level);
             Image exact = ibl::readCubeFace(b.prefiltered.id(), face, level);
-            double diff = 0.0, total = 0.0;
-            float worst = 0.0f;
+            MapDifference d;
             for (int y = 0; y < exact.height; ++y)
-                for (int x = 0; x < exact.width; ++x) {
-                    glm::vec3 f(fast.at(x, y)), e(exact.at(x, y));
-                    diff += double(glm::length(f - e));
-                    total += double(glm::length(e));
-                    worst = std::max(worst, relativeError(f, e));
-                }
-            double mean = diff / total;
+                for (int x = 0; x < exact.width; ++x)
+                    d.add(glm::vec3(fast.at(x, y)), glm::vec3(exact.at(x, y)));
+            double mean = d.mean();
+            float worst = d.worst;
             std::printf("%s face %d: mean relative difference %.2e, worst texel %.2e\n", name, face,
                         mean, double(worst));
             // Measured worst: mean 1.9e-3 (studio +Z, the dark side of its lights), texel 7.1e-3
@@ -253,8 +262,8 @@ TEST(Irradiance, CoarseSumMatchesTheFullSum) {
         Image env = loadEnvironment(name);
         ibl::EnvironmentMaps a = baker.bake(env);
         ibl::EnvironmentMaps b = baker.bake(env, full);
-        double diff = 0.0, total = 0.0;
-        float worst = 0.0f, worstMoment = 0.0f;
+        MapDifference d;
+        float worstMoment = 0.0f;
         for (int face = 0; face < 6; ++face) {
             Image fast = ibl::readCubeFace(a.irradiance.id(), face, 0);
             Image exact = ibl::readCubeFace(b.irradiance.id(), face, 0);
@@ -264,10 +273,8 @@ TEST(Irradiance, CoarseSumMatchesTheFullSum) {
             Image exactMF = ibl::readCubeFace(b.diffuseMoments[1].id(), face, 0);
             for (int y = 0; y < exact.height; ++y)
                 for (int x = 0; x < exact.width; ++x) {
-                    glm::vec3 f(fast.at(x, y)), e(exact.at(x, y));
-                    diff += double(glm::length(f - e));
-                    total += double(glm::length(e));
-                    worst = std::max(worst, relativeError(f, e));
+                    glm::vec3 e(exact.at(x, y));
+                    d.add(glm::vec3(fast.at(x, y)), e);
                     float scale = std::max(shading::luminance(e), 1e-6f);
                     float m = std::max(
                         glm::length(fastM0.at(x, y) - exactM0.at(x, y)),
@@ -275,7 +282,8 @@ TEST(Irradiance, CoarseSumMatchesTheFullSum) {
                     worstMoment = std::max(worstMoment, m / scale);
                 }
         }
-        double mean = diff / total;
+        double mean = d.mean();
+        float worst = d.worst;
         std::printf(
             "%s: irradiance mean relative difference %.2e, worst texel %.2e; moments' worst "
             "%.2e\n",
