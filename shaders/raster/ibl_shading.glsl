@@ -806,6 +806,10 @@ vec3 roughLobeRadiance(DiffuseMoments m, float NoV, float perceptualRoughness) {
                vec3(0.0f));
 }
 
+#ifdef PBR_REFINE
+#include "refined_specular.glsl"
+#endif
+
 // N, T, B: world-space shading frame (T along alphaX); V: unit direction toward the eye;
 // clearcoatGloss: the material's, the coat LUT's y axis.
 vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss) {
@@ -887,7 +891,13 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
         specularLobe = mix(lobe, roughLobeRadiance(moments, NoV, p.perceptualRoughness),
                            smoothstep(kRoughLobeFade.x, kRoughLobeFade.y, p.perceptualRoughness));
 #endif
+#ifdef PBR_REFINE
+    // The refinement's passes: the exact lobe, sampled (refined_specular.glsl), with what a
+    // clearcoat over it lets through (clearcoat 0: all of it).
+    vec3 specular = refinedSpecular(p, N, T, B, V, p.clearcoat);
+#else
     vec3 specular = specularLobe * p.specularF0 * dfg.x + grazing * dfg.y;
+#endif
     // The multiple-scattering lobe is near-diffuse (its shape (1 - E(mu_i)) is close to
     // uniform), so it takes the cosine-weighted irradiance around N. Its albedo's 1 - E(NoV):
     // isotropic lobes take the split sum's own E = A + B (the LUT read above, at msRoughness),
@@ -949,8 +959,12 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // Clearcoat: GTR1 read as a spread of GGX lobes (coatLobeRadiance), its albedo from the
     // LUT.
     vec2 coatAlbedo = texture(uCoatLut, lutCoord(NoV, clearcoatGloss)).xy;
+#ifdef PBR_REFINE
+    vec3 coat = p.clearcoat * refinedClearcoat(N, T, B, V, p.clearcoatAlpha);
+#else
     vec3 coat = p.clearcoat * coatAlbedo.y *
                 coatLobeRadiance(R, p.clearcoatAlpha, dRdx, dRdy);
+#endif
     // The base under it keeps 1 - clearcoat F_coat(LoH) per direction pair (bsdf.glsl), whose
     // average over each lobe the coat LUT's Fw-weighted albedos give (integrateCoatAttenuation):
     // with F_coat = F0c + (1 - F0c) Fw, the GGX lobe keeps (1 - c F0c)(F0 A + B) - c (1 - F0c)
@@ -962,9 +976,13 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     float lose = p.clearcoat * (1.0f - CLEARCOAT_F0);
     float coatSpecular = texture(uCoatLut, lutCoord(NoV, albedoRoughness)).z;
     // The F0 parts in the GGX lobe's read, the rest (Fw-weighted, grazing) in B's.
+#ifdef PBR_REFINE
+    vec3 specularKept = specular;
+#else
     vec3 specularKept =
         specularLobe * (p.specularF0 * (keep * dfg.x - lose * (dfg.y - coatSpecular))) +
         grazing * (keep * dfg.y - lose * coatSpecular);
+#endif
     float broadKept = keep - lose * coatLut.w / max(dfgDiffuse.z, 1e-6f);
     return coat + broadKept * broad + p.specularWeight * specularKept +
            (1.0f - p.clearcoat * F_Schlick(CLEARCOAT_F0, NoV)) * dielectric;

@@ -314,6 +314,24 @@ void run(const BenchOptions& o) {
             framesCpu[m].push_back(t.cpuMs);
         }
     }
+    // The refinement's passes on the default sphere (Renderer::draw with a RefinePass): the
+    // GUI's 256 passes of 4 samples and the headless 64 of 16.
+    const int refinePassCounts[2] = {256, raster::kRefinePasses};
+    std::vector<double> refineFrames[2], refineCpu[2];
+    for (int r = 0; r < 2; ++r) {
+        scene.camera.azimuthDeg = 0.0f;
+        renderer.draw(scene, targets, width, height, raster::RefinePass{0, refinePassCounts[r]});
+        glFinish();
+        for (int i = 0; i < o.frames; ++i) {
+            LapClock clock;
+            renderer.draw(scene, targets, width, height,
+                          raster::RefinePass{i % refinePassCounts[r], refinePassCounts[r]});
+            glFinish();
+            LapTime t = clock.lap();
+            refineFrames[r].push_back(t.wallMs);
+            refineCpu[r].push_back(t.cpuMs);
+        }
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
     std::printf("\n| measurement | median | target | runs |\n|---|---|---|---|\n");
@@ -351,6 +369,13 @@ void run(const BenchOptions& o) {
                 "| %d |\n",
                 width, height, rowNames[m].c_str(), median(frames[m]), median(framesCpu[m]),
                 m == 0 ? "<= 33 ms" : "-", o.frames);
+    for (int r = 0; r < 2; ++r)
+        std::printf(
+            "| refinement pass of the sphere at %dx%d, %d samples per pixel of each sampled "
+            "lobe (%d passes refine a frame%s) | %.1f ms (CPU %.1f ms) | - | %d |\n",
+            width, height, raster::kRefineSamples / refinePassCounts[r], refinePassCounts[r],
+            r == 0 ? ": the GUI's" : ": render --refine", median(refineFrames[r]),
+            median(refineCpu[r]), o.frames);
 
     if (coldStarts) {
         std::printf("\ncold start (caches warm), one run with --stage-times:%s\n",

@@ -38,6 +38,7 @@ struct CompareOptions {
     std::string outDir;
     std::string backend = "osmesa";
     int supersample = 1;
+    bool refine = false;
     int spp = 256;
     uint64_t seed = 0;
     int threads = 0;
@@ -57,6 +58,7 @@ void run(const CompareOptions& o, bool failSet, bool warnSet) {
 
     raster::RenderSettings rasterSettings;
     rasterSettings.supersample = o.supersample;
+    rasterSettings.refinePasses = o.refine ? raster::kRefinePasses : 0;
     rasterSettings.iblCache = !o.noCache;
     Image raster = raster::renderRaster(scene, backend, rasterSettings);
     trace::TraceOptions traceOptions;
@@ -125,6 +127,7 @@ void setup(CLI::App& app) {
     cmd->add_option("--supersample", options->supersample,
                     "rasterizer: render at N x the size and box-filter down (1..4, default 1)")
         ->check(CLI::Range(1, 4));
+    cmd->add_flag("--refine", options->refine, std::string("rasterizer: ") + kRefineHelp);
     CLI::Option* fail = cmd->add_option("--fail", options->fail, "exit 2 when relMAE > T");
     CLI::Option* warn = cmd->add_option("--warn", options->warn, "exit 1 when relMAE > T");
     cmd->add_flag("--no-cache", options->noCache, kNoCacheHelp);

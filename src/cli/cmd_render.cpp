@@ -21,6 +21,7 @@ struct RenderOptions {
     SceneOptions scene;
     std::string backend = "osmesa", out;
     int supersample = 1;
+    bool refine = false;
     bool stageTimes = false;
     bool noCache = false;
 };
@@ -52,6 +53,7 @@ void run(const RenderOptions& o) {
     Scene scene = o.scene.build();
     raster::RenderSettings settings;
     settings.supersample = o.supersample;
+    settings.refinePasses = o.refine ? raster::kRefinePasses : 0;
     settings.iblCache = !o.noCache;
     StageTimes times;
     raster::StageHook lap;
@@ -78,6 +80,7 @@ void setup(CLI::App& app) {
     cmd->add_option("--supersample", options->supersample,
                     "render at N x the size and box-filter down (1..4, default 1; 4x MSAA always)")
         ->check(CLI::Range(1, 4));
+    cmd->add_flag("--refine", options->refine, kRefineHelp);
     cmd->add_flag("--no-cache", options->noCache, kNoCacheHelp);
     cmd->add_flag("--stage-times", options->stageTimes,
                   "print the wall/CPU milliseconds of each step to stderr (bench raster uses it)");

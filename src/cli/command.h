@@ -33,6 +33,12 @@ struct CommandRegistrar {
 void setExitCode(int code);
 int exitCode();
 
+// --refine of render and compare (raster::RenderSettings::refinePasses).
+inline const char* const kRefineHelp =
+    "the refined frame, as the GUI shows once the view stands still: the exact GGX specular and "
+    "clearcoat lobes, importance sampled (1024 samples in 64 passes), instead of their "
+    "split-sum reads (default: the live split-sum frame)";
+
 // The --no-cache flag's help, the same for every subcommand that bakes an environment.
 inline const char* const kNoCacheHelp =
     "do not read or write the on-disk IBL cache ($XDG_CACHE_HOME/pbrview, else "

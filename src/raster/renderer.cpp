@@ -160,7 +160,7 @@ const gl::Program& Renderer::backgroundProgram(BackgroundKind kind) const {
 }
 
 const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p, bool sphere,
-                                            bool envRotated) const {
+                                            bool envRotated, bool refine) const {
     // A lobe whose weight is exactly 0 is compiled out (surface_shading.glsl sets it to that
     // same 0, so the image does not change): llvmpipe runs both sides of a branch for a SIMD
     // batch, and the unused transmission, clearcoat, sheen and subsurface code was a third of
@@ -204,6 +204,7 @@ const gl::Program& Renderer::shadingProgram(const shading::BsdfParams& p, bool s
     // The default rotation, 0, skips every lookup's rotateY (ibl_shading.glsl's envDirection); a
     // rotation slider crosses 0 rarely (a compile each way, cached).
     if (!envRotated) defines.push_back("PBR_NO_ENV_ROTATION");
+    if (!lambert && refine) defines.push_back("PBR_REFINE");
     std::string key = sphere ? "sphere " : "mesh ";
     for (const std::string& define : defines) key += define + " ";
     auto it = shadingVariants_.find(key);
@@ -289,7 +290,8 @@ void Renderer::setModel(const Mesh& mesh) {
     closed_ = isClosedOutward(mesh);
 }
 
-void Renderer::draw(const Scene& scene, const FrameTargets& targets, int width, int height) const {
+void Renderer::draw(const Scene& scene, const FrameTargets& targets, int width, int height,
+                    RefinePass refine) const {
     if (!ready()) throw Error("raster: draw() needs an environment and a model", 1);
     CameraFrame frame = cameraFrame(scene.camera, width, height);
     const DepthRange depth = depthRange(frame, boundsCenter_, boundsRadius_);
@@ -305,13 +307,13 @@ void Renderer::draw(const Scene& scene, const FrameTargets& targets, int width, 
         // of the 720p frame on llvmpipe).
         const SamplePattern pattern = boundSamplePattern();
         glBindFramebuffer(GL_FRAMEBUFFER, targets.resolved);
-        drawModel(scene, frame, viewProjection, false, width, height, &pattern);
+        drawModel(scene, frame, viewProjection, false, width, height, &pattern, refine);
     } else {
         // Back faces of a closed mesh are hidden from an eye outside it; with the bounding
         // sphere wholly in front of the near plane (zNear not clamped) no clipping opens the
         // mesh.
         drawModel(scene, frame, viewProjection, closed_ && depth.wholeInFront, width, height,
-                  nullptr);
+                  nullptr, refine);
         // The resolve averages the samples: radiance box-filtered, alpha = covered fraction.
         glBlitNamedFramebuffer(targets.multisampled, targets.resolved, 0, 0, width, height, 0, 0,
                                width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -324,7 +326,7 @@ void Renderer::draw(const Scene& scene, const FrameTargets& targets, int width, 
 
 void Renderer::drawModel(const Scene& scene, const CameraFrame& frame,
                          const glm::mat4& viewProjection, bool cullBackFaces, int width, int height,
-                         const SamplePattern* spherePattern) const {
+                         const SamplePattern* spherePattern, RefinePass refine) const {
     glViewport(0, 0, width, height);
     glDisable(GL_BLEND);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
@@ -353,8 +355,14 @@ void Renderer::drawModel(const Scene& scene, const CameraFrame& frame,
     const shading::BsdfParams params =
         shading::makeBsdfParams(scene.material, scene.energyCompensation);
     const gl::Program& shading =
-        shadingProgram(params, sphere_, scene.environmentRotationDeg != 0.0f);
+        shadingProgram(params, sphere_, scene.environmentRotationDeg != 0.0f, refine.passes > 0);
     shading.use();
+    if (refine.passes > 0) {
+        glUniform1ui(shading.location("uRefinePass"), static_cast<GLuint>(refine.pass));
+        glUniform1ui(shading.location("uRefinePasses"), static_cast<GLuint>(refine.passes));
+        glUniform1ui(shading.location("uRefineSamples"),
+                     static_cast<GLuint>(std::max(kRefineSamples / refine.passes, 1)));
+    }
     shading.set("uViewProjection", viewProjection);
     shading.set("uEye", frame.eye);
     setBsdfParams(shading, params);
@@ -509,10 +517,24 @@ Image Renderer::render(const Scene& scene, const RenderSettings& settings) {
     Scene frameScene = scene;
     frameScene.view.width = width;
     frameScene.view.height = height;
-    draw(frameScene, {target_->msaa.id(), target_->resolve.id()}, width, height);
     std::vector<glm::vec4> pixels(static_cast<size_t>(width) * static_cast<size_t>(height));
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, pixels.data());
+    const int passes = std::max(settings.refinePasses, 0);
+    if (passes == 0) {
+        draw(frameScene, {target_->msaa.id(), target_->resolve.id()}, width, height);
+        glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, pixels.data());
+    } else {
+        // The passes' mean, summed in double: 64 float passes would round each sum's last bits.
+        std::vector<glm::dvec4> sum(pixels.size(), glm::dvec4(0.0));
+        for (int pass = 0; pass < passes; ++pass) {
+            draw(frameScene, {target_->msaa.id(), target_->resolve.id()}, width, height,
+                 RefinePass{pass, passes});
+            glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, pixels.data());
+            for (size_t k = 0; k < pixels.size(); ++k) sum[k] += glm::dvec4(pixels[k]);
+        }
+        for (size_t k = 0; k < pixels.size(); ++k)
+            pixels[k] = glm::vec4(sum[k] / static_cast<double>(passes));
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
     // GL row 0 is the bottom; pbr::Image row 0 is the top. Box filter ss x ss blocks.

@@ -37,6 +37,23 @@ struct RenderSettings {
     // renderRaster reads and stores the baked environment in the on-disk IBL cache
     // (ibl/ibl_cache.h) unless this is false or $PBRVIEW_NO_CACHE is set.
     bool iblCache = true;
+    // 0: the live frame, the split sum. P > 0: the refined frame, the mean of P passes that
+    // sample the exact specular and clearcoat lobes, kRefineSamples in all, instead of their
+    // split-sum reads (shaders/raster/refined_specular.glsl), as the GUI shows once the view
+    // stands still. The image is the same for every P (to float rounding); more passes are
+    // smaller draws.
+    int refinePasses = 0;
+};
+
+// The refinement's samples per pixel and lobe, and its passes headless (16 samples each).
+constexpr int kRefineSamples = 1024;
+constexpr int kRefinePasses = 64;
+
+// Which pass of a refinement one draw() is (passes 0: the live split-sum frame); each samples
+// kRefineSamples / passes directions.
+struct RefinePass {
+    int pass = 0;
+    int passes = 0;
 };
 
 // The framebuffers of one draw(). `resolved` (at least width x height) has one sample per pixel
@@ -90,7 +107,9 @@ class Renderer {
     // background composited behind it at one sample per pixel, out = model + (1 - alpha)
     // background, alpha = coverage (nothing for the transparent background). Leaves
     // targets.resolved bound; tone mapping is the caller's.
-    void draw(const Scene& scene, const FrameTargets& targets, int width, int height) const;
+    // `refine`: a pass of a refinement, whose frames the caller averages.
+    void draw(const Scene& scene, const FrameTargets& targets, int width, int height,
+              RefinePass refine = {}) const;
 
     // Renders scene.view.width x height into an internal float target and reads it back: linear
     // Rec.709 radiance, alpha = coverage, row 0 at the top. Throws pbr::Error if not ready().
@@ -103,15 +122,16 @@ class Renderer {
   private:
     // The shading program specialised for the lobes `p` uses, for meshes or the sphere impostor
     // (compiled on first use, cached); `envRotated`: the scene's environment rotation is not 0.
-    const gl::Program& shadingProgram(const shading::BsdfParams& p, bool sphere,
-                                      bool envRotated) const;
+    // `refine`: the refinement's variant (PBR_REFINE).
+    const gl::Program& shadingProgram(const shading::BsdfParams& p, bool sphere, bool envRotated,
+                                      bool refine) const;
     // The passes of draw(): the model into the bound framebuffer (a mesh into the multisampled
     // one, the sphere impostor into the single-sample one), then the background behind the
     // resolved model in the single-sample one. `spherePattern`: the samples whose coverage the
     // sphere impostor computes (the sphere only).
     void drawModel(const Scene& scene, const CameraFrame& frame, const glm::mat4& viewProjection,
-                   bool cullBackFaces, int width, int height,
-                   const SamplePattern* spherePattern) const;
+                   bool cullBackFaces, int width, int height, const SamplePattern* spherePattern,
+                   RefinePass refine) const;
     void drawBackground(const Scene& scene, const CameraFrame& frame,
                         const glm::mat4& viewProjection, int width, int height) const;
     void drawMesh(bool cullBackFaces) const;
