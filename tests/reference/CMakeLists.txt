@@ -30,6 +30,19 @@ add_custom_target(reference_table
             --markdown "${CMAKE_CURRENT_BINARY_DIR}/table.md"
     DEPENDS pbr_reference
     USES_TERMINAL)
+# The refined frame's table (raster::kRefinePasses passes; the README's second table).
+add_custom_target(reference_table_refined
+    COMMAND pbr_reference table --refs "${CMAKE_CURRENT_SOURCE_DIR}/refs" --refine 64
+            --budgets "${CMAKE_CURRENT_SOURCE_DIR}/budgets_refined.json"
+            --markdown "${CMAKE_CURRENT_BINARY_DIR}/table_refined.md"
+    DEPENDS pbr_reference
+    USES_TERMINAL)
+
+# `pbrview compare --refine` on a tiny scene: the refined raster is written and compared.
+add_test(NAME compare_cli_refine
+         COMMAND sh -c "rm -rf \"$1\" && \"$0\" compare --material copper --size 32x32 --spp 8 --threads 2 --refine --out-dir \"$1\" --json >/dev/null && test -s \"$1/raster.exr\""
+                 $<TARGET_FILE:pbrview> "${CMAKE_CURRENT_BINARY_DIR}/compare_cli/refine")
+set_tests_properties(compare_cli_refine PROPERTIES LABELS reference TIMEOUT 120)
 
 # `pbrview compare` end to end on a tiny scene: writes its three files, exit 0 without --fail and
 # 2 with --fail 0 (the raster never matches a noisy 8-spp trace exactly).

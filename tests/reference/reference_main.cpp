@@ -52,6 +52,7 @@ struct Args {
     std::vector<std::string> names;
     std::vector<std::string> overrides;  // rings: material key=value
     int traceSpp = 0;                    // rings: > 0 traces the reference
+    int refine = 0;                      // table, budgets: the rasterizer's refinement passes
     fs::path reference;                  // rings: the reference's file (read, or the trace's)
 };
 
@@ -70,6 +71,10 @@ Args parseArgs(int argc, char** argv) {
     app.add_option("--set", a.overrides, "rings: material override KEY=VALUE (repeatable)");
     app.add_option("--trace", a.traceSpp, "rings: trace the reference at this many spp")
         ->check(CLI::Range(1, 1 << 24));
+    app.add_option("--refine", a.refine,
+                   "table, budgets: the rasterizer's refined frame of this many passes (0: the "
+                   "live split-sum frame; the refined table uses 64)")
+        ->check(CLI::Range(0, 4096));
     app.add_option("--reference", a.reference,
                    "rings: compare against this EXR (with --trace: write the trace there)");
     pbr::test::parseToolArgs(app, argc, argv, "regenerate, table, noise, budgets, rings");
@@ -121,7 +126,8 @@ int regenerate(const Args& a) {
 
 int table(const Args& a) {
     if (a.refs.empty() || a.budgets.empty()) throw Error("table needs --refs and --budgets");
-    std::string text = formatTable(measureTable(a.refs), loadBudgets(a.budgets), loadNoise(a.refs));
+    std::string text =
+        formatTable(measureTable(a.refs, 4, a.refine), loadBudgets(a.budgets), loadNoise(a.refs));
     std::printf("%s", text.c_str());
     if (!a.markdown.empty()) std::ofstream(a.markdown) << text;
     return 0;
@@ -135,13 +141,16 @@ int budgets(const Args& a) {
         throw Error("budgets needs --refs and --markdown OUT");
     const auto& envs = referenceEnvironments();
     nlohmann::json out;
+    const std::string frame =
+        a.refine > 0 ? "refined frame (" + std::to_string(a.refine) + " passes)" : "live frame";
     out["comment"] = {
-        "relMAE budgets of the rasterizer against the path tracer (tests/reference/README.md).",
+        "relMAE budgets of the rasterizer's " + frame +
+            " against the path tracer (tests/reference/README.md).",
         "Targets (issue 5): <= 0.03 for opaque presets, <= 0.01 under the furnace, a measured",
         "budget for transmission. A budget above its target says so in its note: it is the",
         "number measured, not a goal. Written by `pbr_reference budgets`; edit by hand only",
         "to tighten."};
-    for (const TableRow& row : measureTable(a.refs)) {
+    for (const TableRow& row : measureTable(a.refs, 4, a.refine)) {
         for (size_t e = 0; e < envs.size(); ++e) {
             double measured = row.relMae[e];
             double target = targetRelMae(envs[e]);

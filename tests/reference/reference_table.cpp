@@ -15,13 +15,15 @@
 
 namespace pbr::reference {
 
-std::vector<TableRow> measureTable(const std::filesystem::path& refsDir, int supersample) {
+std::vector<TableRow> measureTable(const std::filesystem::path& refsDir, int supersample,
+                                   int refinePasses) {
     const std::vector<std::string> presets = materialPresetNames();
     std::vector<TableRow> rows(presets.size());
     for (size_t p = 0; p < presets.size(); ++p) rows[p].preset = presets[p];
     std::unique_ptr<gl::Context> context = gl::createHeadlessContext(gl::Backend::OSMesa);
     raster::RenderSettings settings;
     settings.supersample = supersample;
+    settings.refinePasses = refinePasses;
     for (const std::string& env : referenceEnvironments()) {
         raster::Renderer renderer;
         renderer.setEnvironment(loadEnvironment(env));

@@ -23,7 +23,10 @@ struct TableRow {
 // brighter than a dark sphere (rubber furnace 0.0144 -> 0.0107; chrome studio/outdoor 0.027/0.041
 // -> 0.020/0.024, glass outdoor 0.055 -> 0.030 where a mirror's pixel footprint matters; table
 // CPU time 3.8 -> 6.0 s).
-std::vector<TableRow> measureTable(const std::filesystem::path& refsDir, int supersample = 4);
+// `refinePasses` as raster::RenderSettings: 0 the live split-sum frame, raster::kRefinePasses the
+// refined one (the table's second half).
+std::vector<TableRow> measureTable(const std::filesystem::path& refsDir, int supersample = 4,
+                                   int refinePasses = 0);
 
 // The references' own noise (refs/noise.json: relMAE of each reference against the truth it
 // estimates), by "<preset>_<env>"; empty when the file is missing.

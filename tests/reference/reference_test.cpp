@@ -11,6 +11,7 @@
 
 #include "core/material_io.h"
 #include "image/image_io.h"
+#include "raster/renderer.h"
 #include "reference_set.h"
 #include "reference_table.h"
 #include "trace/tracer.h"
@@ -20,24 +21,40 @@ namespace {
 
 const std::filesystem::path kRefs = PBR_REFERENCE_DIR "/refs";
 const std::filesystem::path kBudgets = PBR_REFERENCE_DIR "/budgets.json";
+const std::filesystem::path kRefinedBudgets = PBR_REFERENCE_DIR "/budgets_refined.json";
 
-TEST(RasterVsReference, EveryPresetWithinItsBudget) {
-    const Budgets budgets = loadBudgets(kBudgets);
-    const std::vector<TableRow> rows = measureTable(kRefs);
+// The whole table of one frame kind against its budgets file, printed and written to `tableName`
+// in the build folder.
+void checkTable(const std::filesystem::path& budgetsPath, int refinePasses, const char* what,
+                const char* tableName) {
+    const Budgets budgets = loadBudgets(budgetsPath);
+    const std::vector<TableRow> rows = measureTable(kRefs, 4, refinePasses);
     const std::string table = formatTable(rows, budgets, loadNoise(kRefs));
-    std::printf("relMAE of the rasterizer against the path tracer (covered pixels, 128x128):\n%s",
+    std::printf("relMAE of the %s against the path tracer (covered pixels, 128x128):\n%s", what,
                 table.c_str());
-    std::ofstream(PBR_REFERENCE_BINARY_DIR "/table.md") << table;
+    std::ofstream(std::filesystem::path(PBR_REFERENCE_BINARY_DIR) / tableName) << table;
     const auto& envs = referenceEnvironments();
     for (const TableRow& row : rows) {
         auto preset = budgets.find(row.preset);
-        ASSERT_NE(preset, budgets.end()) << row.preset << " has no budget in " << kBudgets;
+        ASSERT_NE(preset, budgets.end()) << row.preset << " has no budget in " << budgetsPath;
         for (size_t e = 0; e < envs.size(); ++e)
             EXPECT_LE(row.relMae[e], preset->second.at(envs[e]).relMae)
                 << row.preset << " under " << envs[e] << ": " << preset->second.at(envs[e]).note;
     }
     // Every preset on disk is in the table (a new preset needs a reference and a budget).
     EXPECT_EQ(rows.size(), materialPresetNames().size());
+}
+
+// The live frame: the split sum, as the GUI draws while the view changes.
+TEST(RasterVsReference, EveryPresetWithinItsBudget) {
+    checkTable(kBudgets, 0, "rasterizer's live frame", "table.md");
+}
+
+// The refined frame: raster::kRefinePasses passes of the sampled specular and clearcoat lobes,
+// as the GUI shows once the view stands still (`pbrview render --refine 64`).
+TEST(RasterVsReference, RefinedEveryPresetWithinItsBudget) {
+    checkTable(kRefinedBudgets, raster::kRefinePasses, "rasterizer's refined frame",
+               "table_refined.md");
 }
 
 // Mean radiance over the covered pixels: a bias (a changed tracer) moves it even where noise
