@@ -7,7 +7,7 @@
 uniform sampler2D uRaster;  // linear radiance, GL orientation (row 0 at the bottom)
 uniform sampler2D uTraced;  // linear radiance, image orientation (row 0 at the top)
 uniform sampler2D uHeat;    // linear heat-map colours (diff::flipHeatmap), image orientation
-uniform int uMode;          // 0 raster, 1 traced, 2 split, 3 heat map
+uniform int uMode;          // 0 raster, 1 traced, 2 split, 3 heat map, 4 raster as it is
 uniform float uSplitX;      // split: window x of the divider, in pixels
 uniform vec2 uOrigin;       // window pixel of the view's lower-left corner
 uniform vec2 uSize;         // the view's size in pixels
@@ -19,6 +19,11 @@ out vec4 fragColor;
 void main() {
     vec2 uv = (gl_FragCoord.xy - uOrigin) / uSize;
     vec2 imageUv = vec2(uv.x, 1.0f - uv.y);
+    if (uMode == 4) {
+        // The refinement's accumulation (DisplayPass::accumulateRaster): linear, with coverage.
+        fragColor = texture(uRaster, uv);
+        return;
+    }
     if (uMode == 3) {
         fragColor = vec4(srgbEncode(texture(uHeat, imageUv).rgb), 1.0f);
         return;

@@ -27,6 +27,12 @@ constexpr float kPanelWidth = 380.0f;
 // 0.2 of 1280x720's view is 180x144 pixels, still a recognisable preview while dragging.
 constexpr double kFrameBudgetMs = 33.0;
 constexpr float kMinInteractiveScale = 0.2f;
+// A still view's refinement: 256 passes of 4 samples, one a frame (16-sample passes were 200 ms
+// frames of llvmpipe at a 620x600 view, 4-sample ones ~60 ms: a slider still answers within a
+// frame), shown once a quarter of them (256 samples) are in: the mean of the first few passes is
+// noisier than the live split-sum frame it replaces.
+constexpr int kGuiRefinePasses = 256;
+constexpr int kRefineShownAfter = kGuiRefinePasses / 4;
 // Half-width of the split divider's grab zone, in window pixels at scale 1.
 constexpr float kDividerGrab = 6.0f;
 // The |raster - traced| view multiplies the display-space difference by this, so that the
@@ -458,6 +464,7 @@ bool App::frame() {
     status.viewWidth = viewRect.width;
     status.viewHeight = viewRect.height;
     status.tracedSpp = reference_->samplesPerPixel();
+    status.refinePercent = refinePass_ * 100 / kGuiRefinePasses;
     status.tracedSeconds = tracedSeconds_;
     status.message = message_;
     PanelRequests requests = drawPanel(state_, materialUi_, status, panelWidth, windowHeight);
@@ -505,7 +512,8 @@ bool App::frame() {
         key.scene.view.height = key.height;
         bool same = rasterKey_ && rasterKey_->width == key.width &&
                     rasterKey_->height == key.height && rasterKey_->samples == key.samples &&
-                    rasterKey_->inputs == key.inputs && sameRender(rasterKey_->scene, key.scene);
+                    rasterKey_->inputs == key.inputs && sameRender(rasterKey_->scene, key.scene) &&
+                    (state_.refineWhenStill || refinePass_ == 0);
         if (!same) {
             const raster::FrameTargets targets =
                 display_->beginRaster(key.width, key.height, key.samples);
@@ -513,7 +521,17 @@ bool App::frame() {
             display_->endRaster();
             rasterKey_ = std::move(key);
             redrewRaster_ = true;
+            refinePass_ = 0;
             lastRasterSize_ = glm::ivec2(rasterKey_->width, rasterKey_->height);
+        } else if (state_.refineWhenStill && refinePass_ < kGuiRefinePasses) {
+            // A still view: one more refinement pass per frame, shown as the running mean, until
+            // all of them are in; any change above starts over from the live frame.
+            const raster::FrameTargets targets = display_->beginRefinePass();
+            renderer_->draw(key.scene, targets, key.width, key.height,
+                            raster::RefinePass{refinePass_, kGuiRefinePasses});
+            ++refinePass_;
+            display_->accumulateRefinePass(refinePass_ - 1, refinePass_ >= kRefineShownAfter);
+            redrewRaster_ = refinePass_ >= kRefineShownAfter;
         }
         phases_.rasterMs = phaseEnd();
         updateReference(viewRect.width, viewRect.height);

@@ -114,6 +114,7 @@ class App {
     double lastFrameMs_ = 0.0;
     bool profiling_ = false;
     bool redrewRaster_ = false;
+    int refinePass_ = 0;  // refinement passes folded into the raster view since its live frame
     float interactiveScale_ = 0.5f;  // raster scale while the view changes (dynamic resolution)
     glm::ivec2 lastRasterSize_{0};
     Scene previousScene_;

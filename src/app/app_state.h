@@ -27,6 +27,9 @@ struct AppState {
     float rasterScale = 1.0f;
     int rasterMsaa = 4;
     bool adaptiveQuality = true;
+    // Once the view stands still, refine the raster view pass by pass toward the exact specular
+    // lobe (raster::kRefinePasses passes, shaders/raster/refined_specular.glsl).
+    bool refineWhenStill = true;
     float plotThetaIDeg = 45.0f;
     bool plotLogScale = true;
     bool showHelp = false;

@@ -1,5 +1,7 @@
 #include "app/display_pass.h"
 
+#include <utility>
+
 #include <algorithm>
 
 namespace pbr::app {
@@ -62,6 +64,17 @@ raster::FrameTargets DisplayPass::beginRaster(int width, int height, int samples
         glTextureStorage2D(displayed_.id(), 1, GL_RGBA8, width, height);
         displayFbo_ = gl::createFramebuffer();
         glNamedFramebufferTexture(displayFbo_.id(), GL_COLOR_ATTACHMENT0, displayed_.id(), 0);
+        for (auto [texture, fbo] : {std::pair{&refinePass_, &refinePassFbo_},
+                                    std::pair{&accumulated_, &accumulateFbo_}}) {
+            *texture = gl::createTexture(GL_TEXTURE_2D);
+            glTextureStorage2D(texture->id(), 1, GL_RGBA32F, width, height);
+            glTextureParameteri(texture->id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+            glTextureParameteri(texture->id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            glTextureParameteri(texture->id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glTextureParameteri(texture->id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+            *fbo = gl::createFramebuffer();
+            glNamedFramebufferTexture(fbo->id(), GL_COLOR_ATTACHMENT0, texture->id(), 0);
+        }
         rasterWidth_ = width;
         rasterHeight_ = height;
     }
@@ -75,6 +88,29 @@ raster::FrameTargets DisplayPass::beginRaster(int width, int height, int samples
 void DisplayPass::endRaster() {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     ++rasterGeneration_;
+    showAccumulated_ = false;
+}
+
+raster::FrameTargets DisplayPass::beginRefinePass() {
+    glBindFramebuffer(GL_FRAMEBUFFER, refinePassFbo_.id());
+    gl::checkFramebuffer("gui refinement pass target");
+    return {msFbo_.id(), refinePassFbo_.id()};
+}
+
+void DisplayPass::accumulateRefinePass(int pass, bool show) {
+    // mean_k = mean_(k-1) + (frame - mean_(k-1)) / (k + 1): blending with the constant alpha
+    // 1 / (k + 1) (pass 0 copies).
+    glBindFramebuffer(GL_FRAMEBUFFER, accumulateFbo_.id());
+    ViewRect target;
+    target.width = rasterWidth_;
+    target.height = rasterHeight_;
+    draw(target, kCopyMode, 0.0f, 0.0f, 0, pass > 0 ? 1.0f / static_cast<float>(pass + 1) : 1.0f,
+         refinePass_.id());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (show) {
+        showAccumulated_ = true;
+        ++rasterGeneration_;
+    }
 }
 
 bool DisplayPass::toneMapRaster(float exposureEv, int tonemap) {
@@ -120,10 +156,17 @@ void DisplayPass::display(const ViewRect& rect, ViewMode mode, float splitX, flo
 }
 
 void DisplayPass::draw(const ViewRect& rect, int shaderMode, float splitX, float exposureEv,
-                       int tonemap) const {
+                       int tonemap, float blend, GLuint source) const {
     glViewport(rect.x, rect.y, rect.width, rect.height);
     glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
+    if (blend < 1.0f) {
+        glEnable(GL_BLEND);
+        glBlendColor(0.0f, 0.0f, 0.0f, blend);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
+    } else {
+        glDisable(GL_BLEND);
+    }
     glDepthMask(GL_FALSE);
     program_.use();
     program_.set("uMode", shaderMode);
@@ -136,12 +179,14 @@ void DisplayPass::draw(const ViewRect& rect, int shaderMode, float splitX, float
                  glm::vec2(static_cast<float>(rect.width), static_cast<float>(rect.height)));
     program_.set("uExposureEv", exposureEv);
     program_.set("uTonemap", tonemap);
-    glBindTextureUnit(0, resolved_.id());
+    if (source == 0) source = showAccumulated_ ? accumulated_.id() : resolved_.id();
+    glBindTextureUnit(0, source);
     glBindTextureUnit(1, traced_.id());
     glBindTextureUnit(2, heat_.id());
     glBindVertexArray(emptyVao_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
+    glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
 }
 

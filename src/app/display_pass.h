@@ -29,6 +29,14 @@ class DisplayPass {
     raster::FrameTargets beginRaster(int width, int height, int samples);
     // After the Renderer's draw(): the resolved texture holds a new frame.
     void endRaster();
+    // The targets of one refinement pass (raster::RefinePass) over the raster target's size: the
+    // same multisampled one, resolved into a texture of its own, so that the live frame stays
+    // on show until the refinement is worth showing.
+    raster::FrameTargets beginRefinePass();
+    // After the Renderer's draw() of pass `pass`: folds it into the running mean of the passes
+    // so far; `show`: the view shows that mean from now on. The next endRaster() (a new live
+    // frame) shows the live frame again.
+    void accumulateRefinePass(int pass, bool show);
 
     void uploadTraced(const Image& image);
     void uploadHeat(const Image& image);
@@ -47,9 +55,14 @@ class DisplayPass {
                  bool tracedFresh, bool heatFresh) const;
 
   private:
-    // The display program over `rect` of the bound draw framebuffer (display.frag's uMode).
-    void draw(const ViewRect& rect, int shaderMode, float splitX, float exposureEv,
-              int tonemap) const;
+    // The display program over `rect` of the bound draw framebuffer (display.frag's uMode);
+    // blend < 1: blended over the framebuffer's content with that weight.
+    // `source`: the texture read as the raster image (0: the live frame or the refined mean).
+    void draw(const ViewRect& rect, int shaderMode, float splitX, float exposureEv, int tonemap,
+              float blend = 1.0f, GLuint source = 0) const;
+    // display.frag's mode that writes the raster target's linear radiance and coverage as they
+    // are (the refinement's accumulation).
+    static constexpr int kCopyMode = 4;
 
     gl::Program program_;
     gl::VertexArray emptyVao_;
@@ -57,6 +70,11 @@ class DisplayPass {
     gl::Renderbuffer msColor_, msDepth_;
     gl::Texture resolved_, traced_, heat_, displayed_;
     gl::Framebuffer displayFbo_;
+    // A refinement pass's resolved frame and the passes' running mean (float: 64 passes into a
+    // half-float mean would band).
+    gl::Texture refinePass_, accumulated_;
+    gl::Framebuffer refinePassFbo_, accumulateFbo_;
+    bool showAccumulated_ = false;
     // What displayed_ holds: the raster target's generation and the display settings.
     uint64_t rasterGeneration_ = 0, displayedGeneration_ = 0;
     float displayedExposure_ = 0.0f;

@@ -187,6 +187,11 @@ void viewSection(AppState& state, const PanelStatus& status, PanelRequests& requ
     tooltip(
         "while the view changes: no MSAA, resolution lowered to keep 33 ms frames; full "
         "quality once still");
+    ImGui::Checkbox("refine when still", &state.refineWhenStill);
+    tooltip(
+        "once the view stands still, replace the split-sum specular and clearcoat pass by pass "
+        "with the exact lobes, importance sampled (1024 samples, shown from 256 on)");
+    if (status.refinePercent > 0) ImGui::Text("refined: %d%%", status.refinePercent);
     const int msaaChoices[] = {1, 2, 4};
     for (int samples : msaaChoices) {
         char label[16];

@@ -28,7 +28,8 @@ struct PanelStatus {
     int viewWidth = 0, viewHeight = 0;
     int tracedSpp = 0;
     double tracedSeconds = 0.0;
-    std::string message;  // last error or confirmation, shown in the panel
+    int refinePercent = 0;  // of the still view's refinement done (0: the live split-sum frame)
+    std::string message;    // last error or confirmation, shown in the panel
 };
 
 // The material's origin for the reset buttons, and the plots' cached curves.

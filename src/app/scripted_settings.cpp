@@ -98,6 +98,8 @@ void applySetting(AppState& state, std::string_view assignment) {
         state.rasterMsaa = static_cast<int>(samples);
     } else if (key == "adaptive") {
         state.adaptiveQuality = parseBool(key, value);
+    } else if (key == "refine") {
+        state.refineWhenStill = parseBool(key, value);
     } else if (key == "help") {
         state.showHelp = parseBool(key, value);
     } else if (key == "flip") {

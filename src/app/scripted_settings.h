@@ -7,7 +7,8 @@
 //   background (env|blur|transparent|color:r,g,b), view (raster|trace|split|diff),
 //   split (divider, 0..1), azimuth, elevation, distance, fov (camera), thetaI (polar plot, deg),
 //   energyCompensation (true|false), flip (true: FLIP heat map, false: |difference|),
-//   rasterScale (0.25..1), msaa (1|2|4), adaptive (true|false), help (true|false: the overlay).
+//   rasterScale (0.25..1), msaa (1|2|4), adaptive (true|false), refine (true|false: refine a
+//   still raster view), help (true|false: the overlay).
 #pragma once
 
 #include <string_view>

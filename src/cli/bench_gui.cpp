@@ -33,8 +33,10 @@ struct CaseResult {
     int redraws = 0;
 };
 
-CaseResult runCase(app::App& previewer, const BenchGuiOptions& options, bool orbit, bool adaptive) {
+CaseResult runCase(app::App& previewer, const BenchGuiOptions& options, bool orbit, bool adaptive,
+                   bool refine) {
     previewer.state().adaptiveQuality = adaptive;
+    previewer.state().refineWhenStill = refine;
     auto step = [&]() {
         if (orbit) previewer.state().scene.camera.azimuthDeg += 1.0f;
         previewer.frame();
@@ -85,13 +87,18 @@ void run(const BenchGuiOptions& options) {
         const char* name;
         bool orbit, adaptive;
         int msaa;
+        bool refine;
     };
-    const Case cases[] = {{"orbiting (adaptive)", true, true, 1},
-                          {"orbiting, full quality", true, false, 4},
-                          {"still", false, true, 4}};
+    // "still" without the refinement redraws nothing; "still, refining" draws one refinement
+    // pass a frame (a slider let go: the live frame first, then the passes).
+    const Case cases[] = {{"orbiting (adaptive)", true, true, 1, false},
+                          {"orbiting, full quality", true, false, 4, false},
+                          {"still", false, true, 4, false},
+                          {"still, refining", false, true, 4, true}};
     double interactiveMedian = 0.0;
     for (const Case& c : cases) {
-        CaseResult r = runCase(previewer, options, c.orbit, c.adaptive);
+        if (c.refine) previewer.state().scene.camera.azimuthDeg += 1.0f;  // a fresh refinement
+        CaseResult r = runCase(previewer, options, c.orbit, c.adaptive, c.refine);
         if (c.orbit && c.adaptive) interactiveMedian = r.median;
         std::printf("| %s | %dx%d, %dx | %d/%d | %.1f ms | %.1f ms | %.1f ms |", c.name,
                     r.rasterSize.x, r.rasterSize.y, c.msaa, r.redraws, options.frames, r.median,

@@ -16,24 +16,27 @@ set_tests_properties(gui_no_display PROPERTIES TIMEOUT 30)
 if(XVFB_RUN)
     set(gui_shot_dir "${CMAKE_CURRENT_BINARY_DIR}/shots")
     file(MAKE_DIRECTORY "${gui_shot_dir}")
-    # name, then the arguments after `pbrview gui`. One Xvfb at a time (xvfb-run -a races when
-    # several pick a display number together).
-    function(pbr_gui_shot name)
+    # name, the frame count, then the arguments after `pbrview gui`. One Xvfb at a time
+    # (xvfb-run -a races when several pick a display number together).
+    function(pbr_gui_shot name frames)
         # Another process on the machine (a second ctest, a developer's Xvfb) can take the display
         # number xvfb-run -a picked between its check and its start; the run is then retried,
         # only for that failure (GLFW cannot open the display), at most three times.
         add_test(NAME gui_shot_${name}
                  COMMAND sh -c "for try in 1 2 3; do out=$(\"$0\" -a -s '-screen 0 1280x1024x24' \"$@\" 2>&1); s=$?; echo \"$out\"; [ $s -eq 0 ] && exit 0; echo \"$out\" | grep -q 'GLFW: cannot initialise' || exit $s; sleep 1; done; exit 1"
                          "${XVFB_RUN}" $<TARGET_FILE:pbrview> gui
-                         --size 1000x600 --frames 3 --screenshot "${gui_shot_dir}/${name}.png"
+                         --size 1000x600 --frames ${frames} --screenshot "${gui_shot_dir}/${name}.png"
                          ${ARGN})
         set_tests_properties(gui_shot_${name} PROPERTIES FIXTURES_SETUP gui_shots
                              RESOURCE_LOCK xvfb TIMEOUT 120)
     endfunction()
     # Black solid background, so that the sphere's pixels are exactly the non-black ones.
-    pbr_gui_shot(default --set background=color:0,0,0)
-    pbr_gui_shot(glossy --set background=color:0,0,0 --set roughness=0.05)
-    pbr_gui_shot(traced --set background=color:0,0,0 --set view=trace)
+    pbr_gui_shot(default 3 --set background=color:0,0,0)
+    pbr_gui_shot(glossy 3 --set background=color:0,0,0 --set roughness=0.05)
+    pbr_gui_shot(traced 3 --set background=color:0,0,0 --set view=trace)
+    # The still view's refinement is shown from its 64th pass on (app.cpp): frame 1 moves, 2 is
+    # the live frame, 3-66 the first 64 passes.
+    pbr_gui_shot(refined 70 --set background=color:0,0,0)
 
     # Bad input is reported before a window opens: exit 2, naming what was wrong.
     add_test(NAME gui_bad_material

@@ -126,6 +126,32 @@ TEST(GuiScreenshot, RoughnessChangesTheSpherePixels) {
     EXPECT_GT(changed, static_cast<int>(0.15 * n / 3.0));
 }
 
+// Once the view stood still long enough, the GUI shows the refined frame (the sampled specular
+// lobe): the same sphere, its highlights reshaped. Measured against the live frame: mean 3.87
+// codes, 20.8% of the sphere's pixels by more than 8 (roughness 0.35 -> 0.05 is 10-14 codes
+// and 37-70%), the covered pixels one in 237571 apart (a silhouette pixel's shading crossing the
+// background threshold). Bounds: a quarter and twice the mean, the coverage to 0.1%.
+TEST(GuiScreenshot, StillViewIsRefined) {
+    Bytes live = loadShot("default"), refined = loadShot("refined");
+    ASSERT_EQ(live.rgb.size(), refined.rgb.size());
+    EXPECT_NEAR(sphereCoverage(refined).count / sphereCoverage(live).count, 1.0, 1e-3);
+    double sum = 0.0, n = 0.0;
+    int changed = 0;
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = kPanelWidth; x < kWidth; ++x) {
+            if (std::max(live.at(x, y).x, live.at(x, y).y) <= 2) continue;  // background
+            glm::ivec3 d = glm::abs(live.at(x, y) - refined.at(x, y));
+            sum += d.x + d.y + d.z;
+            n += 3.0;
+            if (std::max(d.x, std::max(d.y, d.z)) > 8) ++changed;
+        }
+    ASSERT_GT(n, 0.0);
+    std::printf("refinement: mean %.2f codes, %.1f%% of the pixels by > 8\n", sum / n,
+                100.0 * changed / (n / 3.0));
+    EXPECT_GT(sum / n, 1.0);
+    EXPECT_LT(sum / n, 8.0);
+}
+
 TEST(GuiScreenshot, TracedViewShowsTheSphere) {
     Coverage c = sphereCoverage(loadShot("traced"));
     std::printf("traced sphere: area / disc %.4f, centre (%.2f, %.2f)\n",
