@@ -67,11 +67,13 @@ const regression::RegressionScene& findScene(const std::vector<regression::Regre
     throw Error("no scene '" + name + "' in the scene list");
 }
 
-Image render(const Scene& scene, const std::vector<std::string>& sets) {
-    Scene s = scene;
+Image render(const regression::RegressionScene& scene, const std::vector<std::string>& sets) {
+    Scene s = scene.scene;
     for (const std::string& assignment : sets) applyMaterialOverride(s.material, assignment);
     validateMaterial(s.material, "--set");
-    return raster::renderRaster(s, gl::Backend::OSMesa);
+    raster::RenderSettings settings;
+    settings.refinePasses = scene.refine ? raster::kRefinePasses : 0;
+    return raster::renderRaster(s, gl::Backend::OSMesa, settings);
 }
 
 // Both images as the PNG bytes hold them (sRGB-decoded), compared by LDR-FLIP over every pixel.
@@ -96,7 +98,7 @@ int check(const Args& a) {
                     "' (create it on purpose with the regression_rebaseline target)");
     fs::create_directories(a.work);
     const fs::path actual = a.work / (scene.name + ".png");
-    regression::writeRegressionPng(render(scene.scene, a.sets), scene.scene, actual);
+    regression::writeRegressionPng(render(scene, a.sets), scene.scene, actual);
     regression::CheckResult result{scene.name, scene.flipTolerance,
                                    compare(actual, golden, scene.flipTolerance)};
     const diff::DiffReport& r = result.report;
@@ -123,8 +125,8 @@ int sensitivity(const Args& a) {
     fs::create_directories(a.work);
     const fs::path plain = a.work / (scene.name + "_plain.png");
     const fs::path perturbed = a.work / (scene.name + "_perturbed.png");
-    regression::writeRegressionPng(render(scene.scene, {}), scene.scene, plain);
-    regression::writeRegressionPng(render(scene.scene, a.sets), scene.scene, perturbed);
+    regression::writeRegressionPng(render(scene, {}), scene.scene, plain);
+    regression::writeRegressionPng(render(scene, a.sets), scene.scene, perturbed);
     diff::DiffReport r = compare(perturbed, plain, scene.flipTolerance);
     bool caught = r.status != diff::kExitPass;
     std::printf("%s perturbed by --set: LDR-FLIP mean %.6f against tolerance %.6f: %s\n",
@@ -173,7 +175,7 @@ int rebaseline(const Args& a) {
             std::find(a.names.begin(), a.names.end(), scene.name) == a.names.end())
             continue;
         fs::path golden = a.golden / (scene.name + ".png");
-        regression::writeRegressionPng(render(scene.scene, {}), scene.scene, golden);
+        regression::writeRegressionPng(render(scene, {}), scene.scene, golden);
         std::printf("wrote %s\n", golden.c_str());
     }
     return 0;
@@ -185,7 +187,7 @@ int measure(const Args& a) {
     fs::create_directories(a.work);
     for (const auto& scene : regression::loadRegressionScenes(a.scenes)) {
         const fs::path actual = a.work / (scene.name + "_perturbed.png");
-        regression::writeRegressionPng(render(scene.scene, a.sets), scene.scene, actual);
+        regression::writeRegressionPng(render(scene, a.sets), scene.scene, actual);
         diff::DiffReport r = compare(actual, a.golden / (scene.name + ".png"), scene.flipTolerance);
         std::printf("%-40s perturbed FLIP mean %.6f  tolerance %.6f  %s\n", scene.name.c_str(),
                     r.flipMean, scene.flipTolerance,

@@ -36,8 +36,13 @@ std::vector<RegressionScene> loadRegressionScenes(const std::filesystem::path& p
         s.flipTolerance = merged["flipTolerance"].get<double>();
         if (merged.contains("material") && merged["material"].is_string())
             s.preset = merged["material"].get<std::string>();
+        if (merged.contains("refine")) {
+            if (!merged["refine"].is_boolean())
+                throw Error(origin + ": \"refine\" must be true or false");
+            s.refine = merged["refine"].get<bool>();
+        }
         // Keys of the list itself, not of the scene.
-        for (const char* key : {"name", "flipTolerance", "why"}) merged.erase(key);
+        for (const char* key : {"name", "flipTolerance", "why", "refine"}) merged.erase(key);
         applySceneJson(s.scene, merged, origin);
         scenes.push_back(std::move(s));
     }

@@ -17,6 +17,7 @@ struct RegressionScene {
     Scene scene;
     double flipTolerance;  // fail when the mean LDR-FLIP against the golden exceeds this
     std::string preset;    // the "material" preset name, empty for an inline material
+    bool refine = false;   // "refine": true renders the refined frame (raster::kRefinePasses)
 };
 
 // Reads the list; throws pbr::Error naming the file and the entry that is wrong. Every entry
