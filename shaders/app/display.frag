@@ -20,7 +20,7 @@ void main() {
     vec2 uv = (gl_FragCoord.xy - uOrigin) / uSize;
     vec2 imageUv = vec2(uv.x, 1.0f - uv.y);
     if (uMode == 4) {
-        // The refinement's accumulation (DisplayPass::accumulateRaster): linear, with coverage.
+        // The refinement's running mean (DisplayPass::accumulateRefinePass): linear, with coverage.
         fragColor = texture(uRaster, uv);
         return;
     }

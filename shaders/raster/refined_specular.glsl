@@ -1,6 +1,7 @@
 // refined_specular.glsl — the GGX specular and the clearcoat lobes against the environment by
-// filtered importance sampling, spread over the passes of a refinement (Renderer::render's refinePasses, the GUI
-// when the view stands still). Included by ibl_shading.glsl under PBR_REFINE only.
+// filtered importance sampling, spread over the passes of a refinement (Renderer::render's
+// refinePasses, the GUI when the view stands still). Included by ibl_shading.glsl under
+// PBR_REFINE only.
 //
 // Why: the split sum reads a V = N prefiltered lobe at a few taps. Under a map of small bright
 // lights (the studio) the highlight's shape is then wrong: too bright at its peak, too dark
@@ -13,18 +14,19 @@
 // sample reading the equirect's mip whose texel covers the sample's share of the lobe,
 // 1 / (N pdf) sr (Colbert & Krivanek 2007, "GPU-Based Importance Sampling", GPU Gems 3 ch. 20,
 // eq. 13), which trades the noise of N point reads for a blur of about one sample's spacing.
-// The N = P S points (1024) of the P passes of S samples are one Hammersley set (the shared hammersley),
-// turned in each pixel by its own rotation (Cranley-Patterson), so that neighbouring pixels'
-// errors are independent noise, which averages out over a pixel's supersamples and across the
-// image, rather than the same aliasing of the lights everywhere. Pass k takes points k, k + P,
-// k + 2P, ...: the passes so far then spread over the whole square (x = i / N in S strata, y
-// the radical inverse), so the running mean the GUI shows is already a fair estimate, where a
-// prefix k S ... (k + 1) S - 1 would be a slice of x. The passes' mean is the same N-point
-// estimate however N is split into passes (to float rounding). relMAE against the tracer (studio,
-// 128x128 at 2x2 supersamples, 1024 samples, lod bias 0.5): the same points in every pixel,
-// copper 0.0268, rough_aluminium 0.0329, brushed_steel 0.0357; rotated 0.0257, 0.0295, 0.0300
-// (the same points in every pixel as a (0, 2)-sequence, van der Corput x Sobol's second
-// dimension, instead of Hammersley: copper 0.0385 without supersampling, against 0.0297).
+// The N = P S points (1024) of the P passes of S samples are one Hammersley set (the shared
+// hammersley), turned in each pixel by its own rotation (Cranley-Patterson), so that
+// neighbouring pixels' errors are independent noise, which averages out over a pixel's
+// supersamples and across the image, rather than the same aliasing of the lights everywhere.
+// Pass k takes points k, k + P, k + 2P, ...: the passes so far then spread over the whole
+// square (x = i / N in S strata, y the radical inverse), so the running mean the GUI shows is
+// already a fair estimate, where a prefix k S ... (k + 1) S - 1 would be a slice of x. The
+// passes' mean is the same N-point estimate however N is split into passes (to float rounding).
+// relMAE against the tracer (studio, 128x128 at 2x2 supersamples, 1024 samples, lod bias 0.5):
+// the same points in every pixel, copper 0.0268, rough_aluminium 0.0329, brushed_steel 0.0357;
+// rotated 0.0257, 0.0295, 0.0300 (the same points in every pixel as a (0, 2)-sequence, van der
+// Corput x Sobol's second dimension, instead of Hammersley: copper 0.0385 without
+// supersampling, against 0.0297).
 #ifndef PBR_RASTER_REFINED_SPECULAR_GLSL
 #define PBR_RASTER_REFINED_SPECULAR_GLSL
 
@@ -59,7 +61,8 @@ vec2 refineRotation() {
 // Point i of this pass.
 vec2 refinePoint(uint i, vec2 rotation) {
     uint passes = max(uRefinePasses, 1u);
-    return fract(hammersley(i * passes + uRefinePass, max(uRefineSamples, 1u) * passes) + rotation);
+    uint total = max(uRefineSamples, 1u) * passes;
+    return fract(hammersley(i * passes + uRefinePass, total) + rotation);
 }
 
 // The equirect's radiance toward world direction d for a sample of density pdf (per sr) among

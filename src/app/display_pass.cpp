@@ -1,8 +1,7 @@
 #include "app/display_pass.h"
 
-#include <utility>
-
 #include <algorithm>
+#include <tuple>
 
 namespace pbr::app {
 
@@ -64,10 +63,13 @@ raster::FrameTargets DisplayPass::beginRaster(int width, int height, int samples
         glTextureStorage2D(displayed_.id(), 1, GL_RGBA8, width, height);
         displayFbo_ = gl::createFramebuffer();
         glNamedFramebufferTexture(displayFbo_.id(), GL_COLOR_ATTACHMENT0, displayed_.id(), 0);
-        for (auto [texture, fbo] : {std::pair{&refinePass_, &refinePassFbo_},
-                                    std::pair{&accumulated_, &accumulateFbo_}}) {
+        // The pass is the multisampled target's resolve, which needs the same format
+        // (GL 4.5 sec. 18.3.1); the mean is float: 256 passes into a half-float mean would band.
+        for (auto [texture, fbo, format] :
+             {std::tuple{&refinePass_, &refinePassFbo_, GLenum(GL_RGBA16F)},
+              std::tuple{&accumulated_, &accumulateFbo_, GLenum(GL_RGBA32F)}}) {
             *texture = gl::createTexture(GL_TEXTURE_2D);
-            glTextureStorage2D(texture->id(), 1, GL_RGBA32F, width, height);
+            glTextureStorage2D(texture->id(), 1, format, width, height);
             glTextureParameteri(texture->id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
             glTextureParameteri(texture->id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
             glTextureParameteri(texture->id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

@@ -70,8 +70,7 @@ class DisplayPass {
     gl::Renderbuffer msColor_, msDepth_;
     gl::Texture resolved_, traced_, heat_, displayed_;
     gl::Framebuffer displayFbo_;
-    // A refinement pass's resolved frame and the passes' running mean (float: 64 passes into a
-    // half-float mean would band).
+    // A refinement pass's resolved frame and the passes' running mean.
     gl::Texture refinePass_, accumulated_;
     gl::Framebuffer refinePassFbo_, accumulateFbo_;
     bool showAccumulated_ = false;

@@ -190,7 +190,7 @@ void viewSection(AppState& state, const PanelStatus& status, PanelRequests& requ
     ImGui::Checkbox("refine when still", &state.refineWhenStill);
     tooltip(
         "once the view stands still, replace the split-sum specular and clearcoat pass by pass "
-        "with the exact lobes, importance sampled (1024 samples, shown from 256 on)");
+        "with the exact lobes, importance sampled (1024 samples, shown once all are in)");
     if (status.refinePercent > 0) ImGui::Text("refined: %d%%", status.refinePercent);
     const int msaaChoices[] = {1, 2, 4};
     for (int samples : msaaChoices) {

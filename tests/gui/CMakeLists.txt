@@ -34,9 +34,9 @@ if(XVFB_RUN)
     pbr_gui_shot(default 3 --set background=color:0,0,0)
     pbr_gui_shot(glossy 3 --set background=color:0,0,0 --set roughness=0.05)
     pbr_gui_shot(traced 3 --set background=color:0,0,0 --set view=trace)
-    # The still view's refinement is shown from its 64th pass on (app.cpp): frame 1 moves, 2 is
-    # the live frame, 3-66 the first 64 passes.
-    pbr_gui_shot(refined 70 --set background=color:0,0,0)
+    # The still view's refinement is shown once its 256 passes are in (app.cpp): frame 1 moves,
+    # 2 is the live frame, 3-258 the passes.
+    pbr_gui_shot(refined 262 --set background=color:0,0,0)
 
     # Bad input is reported before a window opens: exit 2, naming what was wrong.
     add_test(NAME gui_bad_material

@@ -127,9 +127,9 @@ TEST(GuiScreenshot, RoughnessChangesTheSpherePixels) {
 }
 
 // Once the view stood still long enough, the GUI shows the refined frame (the sampled specular
-// lobe): the same sphere, its highlights reshaped. Measured against the live frame: mean 3.87
-// codes, 20.8% of the sphere's pixels by more than 8 (roughness 0.35 -> 0.05 is 10-14 codes
-// and 37-70%), the covered pixels one in 237571 apart (a silhouette pixel's shading crossing the
+// lobe): the same sphere, its highlights reshaped. Measured against the live frame: mean 2.31
+// codes, 8.5% of the sphere's pixels by more than 8 (roughness 0.35 -> 0.05 is 10-14 codes and
+// 37-70%), the covered pixels within one of 237571 (a silhouette pixel's shading crossing the
 // background threshold). Bounds: a quarter and twice the mean, the coverage to 0.1%.
 TEST(GuiScreenshot, StillViewIsRefined) {
     Bytes live = loadShot("default"), refined = loadShot("refined");
@@ -148,8 +148,8 @@ TEST(GuiScreenshot, StillViewIsRefined) {
     ASSERT_GT(n, 0.0);
     std::printf("refinement: mean %.2f codes, %.1f%% of the pixels by > 8\n", sum / n,
                 100.0 * changed / (n / 3.0));
-    EXPECT_GT(sum / n, 1.0);
-    EXPECT_LT(sum / n, 8.0);
+    EXPECT_GT(sum / n, 0.58);
+    EXPECT_LT(sum / n, 4.6);
 }
 
 TEST(GuiScreenshot, TracedViewShowsTheSphere) {
