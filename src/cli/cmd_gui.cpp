@@ -34,7 +34,8 @@ void setup(CLI::App& app) {
                     "tonemap=linear|aces|neutral, background=env|blur|color:r,g,b, "
                     "view=raster|trace|split|diff, split=0..1, azimuth, elevation, distance, fov, "
                     "thetaI, energyCompensation=true|false, flip=true|false, rasterScale=0.25..1, "
-                    "msaa=1|2|4, adaptive=true|false, help=true|false");
+                    "msaa=1|2|4, adaptive=true|false, refine=true|false (refine a still view), "
+                    "help=true|false");
     gui->add_option("--frames", options->gui.frames,
                     "scripted run: draw N frames once everything is loaded (in the traced views, "
                     "after the first reference pass), save --screenshot, exit 0")

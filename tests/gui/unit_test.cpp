@@ -26,6 +26,9 @@ TEST(ScriptedSettings, MaterialAndViewKeysMoveTheirValues) {
     EXPECT_FLOAT_EQ(state.scene.view.exposureEv, -1.5f);
     EXPECT_EQ(state.mode, ViewMode::Split);
     EXPECT_EQ(state.scene.view.tonemap, shading::TONEMAP_ACES);
+    EXPECT_TRUE(state.refineWhenStill);  // on by default
+    applySetting(state, "refine=false");
+    EXPECT_FALSE(state.refineWhenStill);
 }
 
 TEST(ScriptedSettings, BadInputIsAnError) {
@@ -35,6 +38,7 @@ TEST(ScriptedSettings, BadInputIsAnError) {
     EXPECT_THROW(applySetting(state, "exposure=abc"), Error);
     EXPECT_THROW(applySetting(state, "view=sideways"), Error);
     EXPECT_THROW(applySetting(state, "noequals"), Error);
+    EXPECT_THROW(applySetting(state, "refine=maybe"), Error);
 }
 
 TEST(OrbitControls, FramingTheUnitSphereGivesTheDefaultCamera) {
