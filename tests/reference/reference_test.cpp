@@ -51,7 +51,7 @@ TEST(RasterVsReference, EveryPresetWithinItsBudget) {
 }
 
 // The refined frame: raster::kRefinePasses passes of the sampled specular and clearcoat lobes,
-// as the GUI shows once the view stands still (`pbrview render --refine 64`).
+// as the GUI shows once the view stands still (`pbrview render --refine`).
 TEST(RasterVsReference, RefinedEveryPresetWithinItsBudget) {
     checkTable(kRefinedBudgets, raster::kRefinePasses, "rasterizer's refined frame",
                "table_refined.md");
