@@ -894,7 +894,8 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
 #ifdef PBR_REFINE
     // The refinement's passes: the exact lobe, sampled (refined_specular.glsl), with what a
     // clearcoat over it lets through (clearcoat 0: all of it).
-    vec3 specular = refinedSpecular(p, N, T, B, V, p.clearcoat);
+    RefineSampling refine = refineSampling(N, T, B, V);
+    vec3 specular = refinedSpecular(refine, p, N, T, B, p.clearcoat);
 #else
     vec3 specular = specularLobe * p.specularF0 * dfg.x + grazing * dfg.y;
 #endif
@@ -960,7 +961,7 @@ vec3 shadeIbl(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float clearcoatGloss
     // LUT.
     vec2 coatAlbedo = texture(uCoatLut, lutCoord(NoV, clearcoatGloss)).xy;
 #ifdef PBR_REFINE
-    vec3 coat = p.clearcoat * refinedClearcoat(N, T, B, V, p.clearcoatAlpha);
+    vec3 coat = p.clearcoat * refinedClearcoat(refine, N, T, B, p.clearcoatAlpha);
 #else
     vec3 coat = p.clearcoat * coatAlbedo.y *
                 coatLobeRadiance(R, p.clearcoatAlpha, dRdx, dRdy);

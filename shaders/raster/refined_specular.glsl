@@ -42,12 +42,24 @@ uniform uint uRefinePass;     // k, 0-based
 uniform uint uRefinePasses;   // P
 uniform uint uRefineSamples;  // S, per pass (raster::RefinePass: P S = raster::kRefineSamples)
 
-// This pixel's rotation of the point set (Cranley-Patterson): a hash of the pixel, so that
-// neighbouring pixels' errors are independent noise rather than the same aliasing.
-vec2 refineRotation() {
+// This fragment's share of the refinement, set up once for every sampled lobe: the view in the
+// shading frame, the pass's points and the equirect's texel size.
+struct RefineSampling {
+    vec3 wo;            // V in (T, B, N)
+    vec2 rotation;      // this pixel's Cranley-Patterson rotation of the point set
+    uint passes, samplesPerPass;
+    float totalSamples;  // N = P S
+    float uvTexelArea;   // 1 / (W H): an equirect texel's area in uv
+};
+
+RefineSampling refineSampling(vec3 N, vec3 T, vec3 B, vec3 V) {
+    RefineSampling s;
+    s.wo = vec3(dot(V, T), dot(V, B), max(dot(V, N), 1e-4f));
+    // A hash of the pixel, so that neighbouring pixels' errors are independent noise rather
+    // than the same aliasing: the "lowbias32" integer hash (C. Wellons, "Prospecting for hash
+    // functions", 2018), twice.
     uvec2 q = uvec2(gl_FragCoord.xy);
     uint h = q.x * 1973u + q.y * 9277u;
-    // The "lowbias32" integer hash (C. Wellons, "Prospecting for hash functions", 2018).
     h = (h ^ (h >> 16)) * 0x7feb352du;
     h = (h ^ (h >> 15)) * 0x846ca68bu;
     h ^= h >> 16;
@@ -55,69 +67,66 @@ vec2 refineRotation() {
     g = (g ^ (g >> 16)) * 0x7feb352du;
     g = (g ^ (g >> 15)) * 0x846ca68bu;
     g ^= g >> 16;
-    return vec2(float(h >> 8), float(g >> 8)) * (1.0f / 16777216.0f);
+    s.rotation = vec2(float(h >> 8), float(g >> 8)) * (1.0f / 16777216.0f);
+    s.passes = max(uRefinePasses, 1u);
+    s.samplesPerPass = max(uRefineSamples, 1u);
+    s.totalSamples = float(s.passes * s.samplesPerPass);
+    vec2 texels = vec2(textureSize(uEquirect, 0));
+    s.uvTexelArea = 1.0f / (texels.x * texels.y);
+    return s;
 }
 
 // Point i of this pass.
-vec2 refinePoint(uint i, vec2 rotation) {
-    uint passes = max(uRefinePasses, 1u);
-    uint total = max(uRefineSamples, 1u) * passes;
-    return fract(hammersley(i * passes + uRefinePass, total) + rotation);
+vec2 refinePoint(RefineSampling s, uint i) {
+    uint total = s.samplesPerPass * s.passes;
+    return fract(hammersley(i * s.passes + uRefinePass, total) + s.rotation);
 }
 
 // The equirect's radiance toward world direction d for a sample of density pdf (per sr) among
 // all the refinement's samples.
-vec3 refineRadiance(vec3 d, float pdf) {
+vec3 refineRadiance(RefineSampling s, vec3 d, float pdf) {
     vec3 e = envDirection(d);
-    vec2 texels = vec2(textureSize(uEquirect, 0));
-    // An equirect texel's solid angle is (2 pi / W)(pi / H) sin(theta).
-    float texel = (TWO_PI / texels.x) * (PI / texels.y) * sqrt(max(1.0f - e.y * e.y, 1e-6f));
-    float share =
-        1.0f / (float(max(uRefineSamples, 1u) * max(uRefinePasses, 1u)) * max(pdf, 1e-8f));
-    float lod = max(0.5f * log2(share / texel) + kRefineLodBias, 0.0f);
+    float texel = s.uvTexelArea * equirectSolidAngleDensityFromSin(safeSqrt(1.0f - e.y * e.y));
+    float share = 1.0f / (s.totalSamples * max(pdf, 1e-8f));
+    float lod = max(0.5f * log2(share / max(texel, 1e-12f)) + kRefineLodBias, 0.0f);
     return textureLod(uEquirect, equirectUvFromDirection(e), lod).rgb;
 }
 
-// The GGX specular reflection's radiance toward V over this pass's samples: the shared BSDF's
-// specular lobe with Schlick's F0 -> 1, as p.specularWeight then scales. coatScale: a clearcoat
-// over it keeps 1 - coatScale F_coat(LoH) of each pair (shared/bsdf.glsl; LoH = wo.m).
-vec3 refinedSpecular(BsdfParams p, vec3 N, vec3 T, vec3 B, vec3 V, float coatScale) {
-    vec3 wo = vec3(dot(V, T), dot(V, B), max(dot(V, N), 1e-4f));
-    float g1 = G1_SmithGGX(wo, p.alphaX, p.alphaY);
-    vec2 rotation = refineRotation();
+// The GGX specular reflection's radiance toward V over this pass's samples: the shared specular
+// lobe (evalSpecularGGXWithD) over its visible-normal density (pdfSpecularVndfWithD), as
+// p.specularWeight then scales. coatScale: the clearcoat above it, whose transmittance each
+// pair keeps (clearcoatTransmittance, shared/bsdf.glsl's layering).
+vec3 refinedSpecular(RefineSampling s, BsdfParams p, vec3 N, vec3 T, vec3 B, float coatScale) {
     vec3 sum = vec3(0.0f);
-    for (uint i = 0u; i < uRefineSamples; ++i) {
-        vec3 m = sampleGgxVndf(wo, refinePoint(i, rotation), p.alphaX, p.alphaY);
-        vec3 wi = reflect(-wo, m);
+    for (uint i = 0u; i < s.samplesPerPass; ++i) {
+        vec3 m = sampleGgxVndf(s.wo, refinePoint(s, i), p.alphaX, p.alphaY);
+        vec3 wi = reflect(-s.wo, m);
         if (wi.z <= 0.0f) continue;
-        float VoH = max(dot(wo, m), 0.0f);
-        // pdf(wi) = D_wo(m) / (4 wo.m), D_wo(m) = G1(wo) wo.m D(m) / wo.z.
-        float pdf = g1 * D_GGX_Aniso(m, p.alphaX, p.alphaY) / (4.0f * wo.z);
-        vec3 L = refineRadiance(wi.x * T + wi.y * B + wi.z * N, pdf);
-        float keep = 1.0f - coatScale * F_Schlick(CLEARCOAT_F0, VoH);
-        sum += L * F_Schlick(p.specularF0, VoH) *
-               (keep * G2_SmithGGXCorrelated(wo, wi, p.alphaX, p.alphaY) / g1);
+        float D = D_GGX_Aniso(m, p.alphaX, p.alphaY);
+        float pdf = pdfSpecularVndfWithD(s.wo, m, D, p.alphaX, p.alphaY);
+        if (!(pdf > 0.0f)) continue;
+        vec3 L = refineRadiance(s, wi.x * T + wi.y * B + wi.z * N, pdf);
+        vec3 f = evalSpecularGGXWithD(s.wo, wi, D, p.specularF0, p.alphaX, p.alphaY);
+        sum += L * f * (clearcoatTransmittance(coatScale, dot(s.wo, m)) * wi.z / pdf);
     }
-    return sum * (1.0f / float(max(uRefineSamples, 1u)));
+    return sum * (1.0f / float(s.samplesPerPass));
 }
 
 // The clearcoat's radiance toward V per unit clearcoat: GTR1 normals (the shared sampleGtr1),
 // weight f cos / pdf of the shared evalClearcoat and pdfClearcoat. Its tails are far heavier
 // than GGX's, which the split sum's few GGX reads of coatLobeRadiance cannot hold.
-vec3 refinedClearcoat(vec3 N, vec3 T, vec3 B, vec3 V, float alpha) {
-    vec3 wo = vec3(dot(V, T), dot(V, B), max(dot(V, N), 1e-4f));
-    vec2 rotation = refineRotation();
+vec3 refinedClearcoat(RefineSampling s, vec3 N, vec3 T, vec3 B, float alpha) {
     vec3 sum = vec3(0.0f);
-    for (uint i = 0u; i < uRefineSamples; ++i) {
-        vec3 m = sampleGtr1(refinePoint(i, rotation), alpha);
-        vec3 wi = reflect(-wo, m);
+    for (uint i = 0u; i < s.samplesPerPass; ++i) {
+        vec3 m = sampleGtr1(refinePoint(s, i), alpha);
+        vec3 wi = reflect(-s.wo, m);
         if (wi.z <= 0.0f) continue;
-        float pdf = pdfClearcoat(wo, wi, alpha);
+        float pdf = pdfClearcoat(s.wo, wi, alpha);
         if (!(pdf > 0.0f)) continue;
-        vec3 L = refineRadiance(wi.x * T + wi.y * B + wi.z * N, pdf);
-        sum += L * (evalClearcoat(wo, wi, m, alpha) * wi.z / pdf);
+        vec3 L = refineRadiance(s, wi.x * T + wi.y * B + wi.z * N, pdf);
+        sum += L * (evalClearcoat(s.wo, wi, m, alpha) * wi.z / pdf);
     }
-    return sum * (1.0f / float(max(uRefineSamples, 1u)));
+    return sum * (1.0f / float(s.samplesPerPass));
 }
 
 #endif  // PBR_RASTER_REFINED_SPECULAR_GLSL

@@ -218,9 +218,8 @@ FN vec3 evalBsdfReflectionHalfVector(BsdfParams p, BsdfVertex v, vec3 wi, vec3 m
     if (p.transmissionWeight > 0.0f)
         base += vec3(p.transmissionWeight * evalDielectric(wo, wi, p.eta, p.alphaX, p.alphaY));
     if (p.clearcoat <= 0.0f) return base;
-    float coatFresnel = p.clearcoat * F_Schlick(CLEARCOAT_F0, LoH);
     return vec3(p.clearcoat * evalClearcoat(wo, wi, m, p.clearcoatAlpha)) +
-           (1.0f - coatFresnel) * base;
+           clearcoatTransmittance(p.clearcoat, LoH) * base;
 }
 
 FN vec3 evalBsdfReflectionVertex(BsdfParams p, BsdfVertex v, vec3 wi) {

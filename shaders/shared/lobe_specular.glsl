@@ -43,6 +43,12 @@ FN float pdfSpecularNdf(vec3 wo, vec3 wi, float alphaX, float alphaY) {
 // A coat of index 1.5: F0 = ((1.5 - 1) / (1.5 + 1))^2 = 0.04.
 const float CLEARCOAT_F0 = 0.04f;
 
+// What a clearcoat of weight `clearcoat` lets through to the base below it for a direction pair
+// with half-angle cosine LoH (bsdf.glsl's layering): 1 - clearcoat F_coat(LoH).
+FN float clearcoatTransmittance(float clearcoat, float LoH) {
+    return 1.0f - clearcoat * F_Schlick(CLEARCOAT_F0, LoH);
+}
+
 // Clearcoat, Burley 2012 sec. 5.6: D_GTR1 with alpha = mix(0.1, 0.001, clearcoatGloss),
 // Schlick F with F0 = 0.04; masking is GTR1's own height-correlated Smith G (microfacet.glsl)
 // rather than Burley's GGX G at alpha 0.25, which is not energy conserving.
