@@ -27,13 +27,13 @@ constexpr float kPanelWidth = 380.0f;
 // 0.2 of 1280x720's view is 180x144 pixels, still a recognisable preview while dragging.
 constexpr double kFrameBudgetMs = 33.0;
 constexpr float kMinInteractiveScale = 0.2f;
-// A still view's refinement: 256 passes of 4 samples, one a frame (16-sample passes were ~200 ms
+// A still view's refinement: raster::kGuiRefinePasses (256) passes of 4 samples, one a frame
+// (16-sample passes were ~200 ms
 // frames on llvmpipe at the 620x600 view of a 1000x600 window; 4-sample ones are 63 ms at bench
 // gui's 900x720 view, so a slider still answers within a frame), shown once all of them are in:
 // a partial mean is noisier than the live split-sum frame it would replace (copper under the
 // studio map at a quarter of the samples was speckled with the small lights' reflections).
-constexpr int kGuiRefinePasses = 256;
-constexpr int kRefineShownAfter = kGuiRefinePasses;
+using raster::kGuiRefinePasses;
 // Half-width of the split divider's grab zone, in window pixels at scale 1.
 constexpr float kDividerGrab = 6.0f;
 // The |raster - traced| view multiplies the display-space difference by this, so that the
@@ -525,14 +525,14 @@ bool App::frame() {
             refinePass_ = 0;
             lastRasterSize_ = glm::ivec2(rasterKey_->width, rasterKey_->height);
         } else if (state_.refineWhenStill && refinePass_ < kGuiRefinePasses) {
-            // A still view: one more refinement pass per frame, shown as the running mean, until
-            // all of them are in; any change above starts over from the live frame.
+            // A still view: one more refinement pass per frame into the running mean, shown
+            // with its last pass; any change above starts over from the live frame.
             const raster::FrameTargets targets = display_->beginRefinePass();
             renderer_->draw(key.scene, targets, key.width, key.height,
                             raster::RefinePass{refinePass_, kGuiRefinePasses});
+            redrewRaster_ = refinePass_ + 1 == kGuiRefinePasses;
+            display_->accumulateRefinePass(refinePass_, redrewRaster_);
             ++refinePass_;
-            display_->accumulateRefinePass(refinePass_ - 1, refinePass_ >= kRefineShownAfter);
-            redrewRaster_ = refinePass_ >= kRefineShownAfter;
         }
         phases_.rasterMs = phaseEnd();
         updateReference(viewRect.width, viewRect.height);

@@ -302,35 +302,32 @@ void run(const BenchOptions& o) {
         }
     }
     glFinish();
+    // One draw, finished, timed into its lists.
+    auto timedDraw = [&](const raster::Renderer& r, raster::RefinePass refine,
+                         std::vector<double>& wall, std::vector<double>& cpu) {
+        LapClock clock;
+        r.draw(scene, targets, width, height, refine);
+        glFinish();
+        LapTime t = clock.lap();
+        wall.push_back(t.wallMs);
+        cpu.push_back(t.cpuMs);
+    };
     for (int i = 0; i < o.frames; ++i) {
         scene.camera.azimuthDeg = static_cast<float>(i) * 3.0f;  // as an orbiting user would
-        for (int m = 0; m < kModels; ++m) {
-            if (skipped(m)) continue;
-            LapClock clock;
-            renderers[m]->draw(scene, targets, width, height);
-            glFinish();
-            LapTime t = clock.lap();
-            frames[m].push_back(t.wallMs);
-            framesCpu[m].push_back(t.cpuMs);
-        }
+        for (int m = 0; m < kModels; ++m)
+            if (!skipped(m)) timedDraw(*renderers[m], {}, frames[m], framesCpu[m]);
     }
     // The refinement's passes on the default sphere (Renderer::draw with a RefinePass): the
-    // GUI's 256 passes of 4 samples and the headless 64 of 16.
-    const int refinePassCounts[2] = {256, raster::kRefinePasses};
+    // GUI's 4-sample passes and the headless 16-sample ones.
+    const int refinePassCounts[2] = {raster::kGuiRefinePasses, raster::kRefinePasses};
     std::vector<double> refineFrames[2], refineCpu[2];
+    scene.camera.azimuthDeg = 0.0f;
     for (int r = 0; r < 2; ++r) {
-        scene.camera.azimuthDeg = 0.0f;
         renderer.draw(scene, targets, width, height, raster::RefinePass{0, refinePassCounts[r]});
         glFinish();
-        for (int i = 0; i < o.frames; ++i) {
-            LapClock clock;
-            renderer.draw(scene, targets, width, height,
-                          raster::RefinePass{i % refinePassCounts[r], refinePassCounts[r]});
-            glFinish();
-            LapTime t = clock.lap();
-            refineFrames[r].push_back(t.wallMs);
-            refineCpu[r].push_back(t.cpuMs);
-        }
+        for (int i = 0; i < o.frames; ++i)
+            timedDraw(renderer, raster::RefinePass{i % refinePassCounts[r], refinePassCounts[r]},
+                      refineFrames[r], refineCpu[r]);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 

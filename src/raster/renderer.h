@@ -45,9 +45,11 @@ struct RenderSettings {
     int refinePasses = 0;
 };
 
-// The refinement's samples per pixel and lobe, and its passes headless (16 samples each).
+// The refinement's samples per pixel and lobe, its passes headless (16 samples each) and in the
+// GUI (4 each, one pass a frame: app.cpp).
 constexpr int kRefineSamples = 1024;
 constexpr int kRefinePasses = 64;
+constexpr int kGuiRefinePasses = 256;
 
 // Which pass of a refinement one draw() is (passes 0: the live split-sum frame); each samples
 // kRefineSamples / passes directions.

@@ -103,27 +103,41 @@ TEST(GuiScreenshot, SphereIsPresentWhereTheCameraPutsIt) {
     EXPECT_NEAR(c.centerY, 0.5 * kHeight, 1.0);
 }
 
+// How two shots of one scene differ over the sphere's pixels (those not background in `a`):
+// the mean |difference| in 8-bit codes over r, g, b, and how many pixels differ by more than 8
+// codes in some channel.
+struct SphereDifference {
+    double meanCodes = 0.0;
+    int changed = 0, pixels = 0;
+};
+
+SphereDifference sphereDifference(const Bytes& a, const Bytes& b) {
+    SphereDifference r;
+    double sum = 0.0;
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = kPanelWidth; x < kWidth; ++x) {
+            if (std::max(a.at(x, y).x, a.at(x, y).y) <= 2) continue;  // background
+            glm::ivec3 d = glm::abs(a.at(x, y) - b.at(x, y));
+            sum += d.x + d.y + d.z;
+            ++r.pixels;
+            if (std::max(d.x, std::max(d.y, d.z)) > 8) ++r.changed;
+        }
+    if (r.pixels > 0) r.meanCodes = sum / (3.0 * r.pixels);
+    return r;
+}
+
 TEST(GuiScreenshot, RoughnessChangesTheSpherePixels) {
     Bytes a = loadShot("default"), b = loadShot("glossy");
     ASSERT_EQ(a.rgb.size(), b.rgb.size());
-    double sum = 0.0, n = 0.0;
-    int changed = 0;
-    for (int y = 0; y < kHeight; ++y)
-        for (int x = kPanelWidth; x < kWidth; ++x) {
-            glm::ivec3 d = glm::abs(a.at(x, y) - b.at(x, y));
-            if (std::max(a.at(x, y).x, a.at(x, y).y) <= 2) continue;  // background
-            sum += d.x + d.y + d.z;
-            n += 3.0;
-            if (std::max(d.x, std::max(d.y, d.z)) > 8) ++changed;
-        }
-    ASSERT_GT(n, 0.0);
-    std::printf("roughness change: mean %.2f codes, %.1f%% of the pixels by > 8\n", sum / n,
-                100.0 * changed / (n / 3.0));
-    // Measured: roughness 0.35 -> 0.05 changes the sphere by 10-14 codes on average and 37-70%
-    // of its pixels by more than 8 codes (over the raster's revisions of this session); a frame
+    SphereDifference d = sphereDifference(a, b);
+    ASSERT_GT(d.pixels, 0);
+    std::printf("roughness change: mean %.2f codes, %.1f%% of the pixels by > 8\n", d.meanCodes,
+                100.0 * d.changed / d.pixels);
+    // Measured: roughness 0.35 -> 0.05 changes the sphere by 9.6-14 codes on average and 37-70%
+    // of its pixels by more than 8 codes (over the raster's revisions); a frame
     // that ignored the setting would give 0.
-    EXPECT_GT(sum / n, 4.0);
-    EXPECT_GT(changed, static_cast<int>(0.15 * n / 3.0));
+    EXPECT_GT(d.meanCodes, 4.0);
+    EXPECT_GT(d.changed, static_cast<int>(0.15 * d.pixels));
 }
 
 // Once the view stood still long enough, the GUI shows the refined frame (the sampled specular
@@ -135,21 +149,12 @@ TEST(GuiScreenshot, StillViewIsRefined) {
     Bytes live = loadShot("default"), refined = loadShot("refined");
     ASSERT_EQ(live.rgb.size(), refined.rgb.size());
     EXPECT_NEAR(sphereCoverage(refined).count / sphereCoverage(live).count, 1.0, 1e-3);
-    double sum = 0.0, n = 0.0;
-    int changed = 0;
-    for (int y = 0; y < kHeight; ++y)
-        for (int x = kPanelWidth; x < kWidth; ++x) {
-            if (std::max(live.at(x, y).x, live.at(x, y).y) <= 2) continue;  // background
-            glm::ivec3 d = glm::abs(live.at(x, y) - refined.at(x, y));
-            sum += d.x + d.y + d.z;
-            n += 3.0;
-            if (std::max(d.x, std::max(d.y, d.z)) > 8) ++changed;
-        }
-    ASSERT_GT(n, 0.0);
-    std::printf("refinement: mean %.2f codes, %.1f%% of the pixels by > 8\n", sum / n,
-                100.0 * changed / (n / 3.0));
-    EXPECT_GT(sum / n, 0.58);
-    EXPECT_LT(sum / n, 4.6);
+    SphereDifference d = sphereDifference(live, refined);
+    ASSERT_GT(d.pixels, 0);
+    std::printf("refinement: mean %.2f codes, %.1f%% of the pixels by > 8\n", d.meanCodes,
+                100.0 * d.changed / d.pixels);
+    EXPECT_GT(d.meanCodes, 0.58);
+    EXPECT_LT(d.meanCodes, 4.6);
 }
 
 TEST(GuiScreenshot, TracedViewShowsTheSphere) {
