@@ -28,11 +28,11 @@ constexpr float kPanelWidth = 380.0f;
 constexpr double kFrameBudgetMs = 33.0;
 constexpr float kMinInteractiveScale = 0.2f;
 // A still view's refinement: raster::kGuiRefinePasses (256) passes of 4 samples, one a frame
-// (16-sample passes were ~200 ms
-// frames on llvmpipe at the 620x600 view of a 1000x600 window; 4-sample ones are 63 ms at bench
-// gui's 900x720 view, so a slider still answers within a frame), shown once all of them are in:
-// a partial mean is noisier than the live split-sum frame it would replace (copper under the
-// studio map at a quarter of the samples was speckled with the small lights' reflections).
+// (16-sample passes were ~200 ms frames on llvmpipe at the 620x600 view of a 1000x600 window;
+// 4-sample ones are 63 ms at bench gui's 900x720 view, so a slider still answers within a
+// frame), shown once all of them are in: a partial mean is noisier than the live split-sum frame
+// it would replace (copper under the studio map at a quarter of the samples was speckled with
+// the small lights' reflections).
 using raster::kGuiRefinePasses;
 // Half-width of the split divider's grab zone, in window pixels at scale 1.
 constexpr float kDividerGrab = 6.0f;
