@@ -14,13 +14,15 @@ namespace {
 // L / pdf swing between ~0 and ~2x. Noise at 16/64/256 spp on the canonical sphere (relMAE of
 // two seeds / sqrt 2), matte_white studio: 1 cell 0.0781/0.0306/0.0142, 2: 0.0588/0.0208/0.0093,
 // 4: 0.0541/0.0188/0.0068, 8: 0.0519/0.0160/0.0058 (Cycles 3.4: 0.0496/0.0170/0.0064). 4 up
-// to 512-texel-wide maps, fewer on wider ones: the grid stays within 2048 x 1024 cells (16 MB of
-// density and CDF), and a wider map's lights span more texels, so less of them is edge.
+// to 512-texel-wide maps, fewer on wider ones (a wider map's lights span more texels, so less of
+// them is edge), a power of two (the cell's texel is a shift away). As a log2.
 constexpr int kMaxCellColumns = 2048;
-constexpr int kMaxCellsPerTexel = 4;
-int cellsPerTexel(int width) {
-    return std::clamp(kMaxCellColumns / width, 1, kMaxCellsPerTexel);
+int cellsPerTexelShift(int width) {
+    const int k = std::clamp(kMaxCellColumns / width, 1, 4);
+    return k >= 4 ? 2 : k >= 2 ? 1 : 0;
 }
+// A cell's quantized weight: 255 for the texel's brightest, >= 1 for any weight > 0.
+constexpr double kCellWeightLevels = 255.0;
 constexpr double kPi = 3.14159265358979323846;
 
 // The CDF of n weights >= 0 (uniform where they sum to 0) as n + 1 nondecreasing values from
@@ -28,7 +30,7 @@ constexpr double kPi = 3.14159265358979323846;
 // exceeds 1), and its guide: guide[k] is the interval that holds (k - 1) / n, one slot below
 // k / n, so that u * n rounded up across a slot boundary still starts at or below u's interval
 // (invertGuidedCdf only searches forward).
-void buildGuidedCdf(const double* weights, int n, double* cdf, uint32_t* guide) {
+void buildGuidedCdf(const double* weights, int n, double* cdf, uint16_t* guide) {
     cdf[0] = 0.0;
     for (int i = 0; i < n; ++i) cdf[i + 1] = cdf[i] + weights[i];
     const double total = cdf[n];
@@ -38,7 +40,7 @@ void buildGuidedCdf(const double* weights, int n, double* cdf, uint32_t* guide) 
     for (int k = 0; k < n; ++k) {
         const double u = double(std::max(k - 1, 0)) / double(n);
         while (i + 1 < n && cdf[i + 1] <= u) ++i;
-        guide[k] = uint32_t(i);
+        guide[k] = uint16_t(i);
     }
 }
 
@@ -67,7 +69,9 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
         for (int x = 0; x < width_; ++x) padded[x] = row[x];
         padded[width_] = row[0];
     }
-    const int k = cellsPerTexel(width_);
+    cellShift_ = cellsPerTexelShift(width_);
+    const int k = 1 << cellShift_;
+    cellsPerTexelArea_ = k * k;
     cellsX_ = width_ * k;
     cellsY_ = height_ * k;
     // The tables of sampleDirection's angles (environment_map.h); in double, rounded once.
@@ -134,32 +138,70 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
             }
         }
     }
-    // The CDFs of the inversion (header): each row's conditional CDF over its columns, then the
-    // marginal over the rows' totals, all in double. A row (or the whole map) of weight 0 gets a
-    // uniform CDF that keeps the search in bounds; the density scale stays 0 for a black map.
-    const size_t cdfStride = size_t(cellsX_) + 1;
-    columnCdf_.assign(cdfStride * size_t(cellsY_), 0.0);
-    columnGuide_.assign(cells, 0u);
-    std::vector<double> rowWeight(size_t(cellsY_), 0.0);
-    for (int y = 0; y < cellsY_; ++y) {
-        const double* w = &weight[size_t(y) * size_t(cellsX_)];
-        for (int x = 0; x < cellsX_; ++x) rowWeight[size_t(y)] += w[x];
-        buildGuidedCdf(w, cellsX_, &columnCdf_[size_t(y) * cdfStride],
-                       &columnGuide_[size_t(y) * size_t(cellsX_)]);
+    // Per texel: its cells' total (the first level's weight) and their weights quantized
+    // against the brightest (the second level, header).
+    const size_t texelCount = size_t(width_) * size_t(height_);
+    std::vector<double> texelWeight(texelCount, 0.0);
+    texelCells_.assign(texelCount, TexelCells{});
+    for (int ty = 0; ty < height_; ++ty) {
+        for (int tx = 0; tx < width_; ++tx) {
+            auto cellWeight = [&](int i, int j) {
+                return weight[size_t(ty * k + i) * size_t(cellsX_) + size_t(tx * k + j)];
+            };
+            double sum = 0.0, brightest = 0.0;
+            for (int i = 0; i < k; ++i)
+                for (int j = 0; j < k; ++j) {
+                    sum += cellWeight(i, j);
+                    brightest = std::max(brightest, cellWeight(i, j));
+                }
+            const size_t t = size_t(ty) * size_t(width_) + size_t(tx);
+            texelWeight[t] = sum;
+            TexelCells& record = texelCells_[t];
+            int quantizedTotal = 0;
+            for (int i = 0; i < k; ++i) {
+                for (int j = 0; j < k; ++j) {
+                    // A texel of weight 0 is never drawn; uniform weights keep its record valid.
+                    const double w = cellWeight(i, j);
+                    const int q =
+                        brightest > 0.0
+                            ? (w > 0.0 ? std::max(
+                                             1, int(std::lround(kCellWeightLevels * w / brightest)))
+                                       : 0)
+                            : 1;
+                    record.weight[i * k + j] = uint8_t(q);
+                    quantizedTotal += q;
+                }
+                record.rowEnd[i] = uint16_t(quantizedTotal);
+            }
+            record.total = uint16_t(quantizedTotal);
+        }
     }
-    rowCdf_.assign(size_t(cellsY_) + 1, 0.0);
-    rowGuide_.assign(size_t(cellsY_), 0u);
-    buildGuidedCdf(rowWeight.data(), cellsY_, rowCdf_.data(), rowGuide_.data());
-    pdfUv_.assign(cells, 0.0f);
+    // The texel-level CDFs of the inversion (header): each texel row's conditional CDF over its
+    // columns, then the marginal over the rows' totals, all in double. A row (or the whole map) of
+    // weight 0 gets a uniform CDF that keeps the search in bounds; the densities stay 0 for a
+    // black map.
+    const size_t cdfStride = size_t(width_) + 1;
+    columnCdf_.assign(cdfStride * size_t(height_), 0.0);
+    columnGuide_.assign(texelCount, 0u);
+    std::vector<double> rowWeight(size_t(height_), 0.0);
+    for (int y = 0; y < height_; ++y) {
+        const double* w = &texelWeight[size_t(y) * size_t(width_)];
+        for (int x = 0; x < width_; ++x) rowWeight[size_t(y)] += w[x];
+        buildGuidedCdf(w, width_, &columnCdf_[size_t(y) * cdfStride],
+                       &columnGuide_[size_t(y) * size_t(width_)]);
+    }
+    rowCdf_.assign(size_t(height_) + 1, 0.0);
+    rowGuide_.assign(size_t(height_), 0u);
+    buildGuidedCdf(rowWeight.data(), height_, rowCdf_.data(), rowGuide_.data());
     if (!(total > 0.0)) return;  // a black map: sample() reports pdf 0, pdf() returns 0
-    uvDensityScale_ = double(cells);
-    // pdf() gives each cell the probability the inversion draws it with (its two intervals).
-    for (int y = 0; y < cellsY_; ++y) {
+    // Each texel's probability, the product of its two intervals, as a density over its uv area.
+    const double texelsPerUv = double(texelCount);
+    for (int y = 0; y < height_; ++y) {
         const double rowWidth = rowCdf_[size_t(y) + 1] - rowCdf_[size_t(y)];
         const double* cdf = &columnCdf_[size_t(y) * cdfStride];
-        for (int x = 0; x < cellsX_; ++x)
-            pdfUv_[size_t(y) * size_t(cellsX_) + size_t(x)] =
-                float(rowWidth * (cdf[x + 1] - cdf[x]) * uvDensityScale_);
+        for (int x = 0; x < width_; ++x)
+            texelCells_[size_t(y) * size_t(width_) + size_t(x)].pdfUv =
+                float(rowWidth * (cdf[x + 1] - cdf[x]) * texelsPerUv);
     }
 }
 

@@ -7,26 +7,34 @@
 //
 // Sampling: a piecewise-constant 2D density (pbrt-v4's PiecewiseConstant2D over an
 // ImageInfiniteLight) over a grid of cells finer than the texels (up to 4 x 4 per texel,
-// cellsPerTexel in environment_map.cpp), each cell weighted by the mean luminance of the bilinear
-// radiance over it x sin(theta at its centre), so that the uv density follows L sin(theta), i.e.
-// the radiance per solid angle. The mean of the bilinear interpolant over a cell is a separable
-// filter of the texel and its neighbours (1/8, 3/4, 1/8 for a whole texel); it is > 0 wherever
-// the interpolated radiance is, so light sampling alone is unbiased. Cells rather than texels:
-// at one cell per texel the edges of small bright lights, bright on one side of a texel and dark
-// on the other, made L / pdf swing across the texel (noise at 16/64/256 spp, matte_white studio:
-// 0.0781/0.0306/0.0142 at 1 cell, 0.0541/0.0188/0.0068 at 4x4).
-// One 2D point draws a direction by inverting two CDFs (pbrt-v4 PiecewiseConstant2D::Sample): its
-// y picks the cell row from the marginal CDF, its x the column from that row's conditional CDF,
-// and each coordinate's offset inside the interval it fell in is the position inside the cell.
-// The inversion is monotone in each coordinate, so the stratification of the sampler's 2D points
-// carries over to the directions (Walker's alias method, used before, scrambled the texel choice
-// and took four numbers). Each inversion starts from a guide table (Chen and Asau 1974, "indexed
-// search"): guide[k] is the interval that holds (k - 1) / G, so the forward search walks about one
-// interval. The CDFs are doubles: near the end of a float CDF (values ~1, spacing 6e-8) a dim
-// cell's interval would round to nothing and never be drawn although its density is > 0.
-// Density per solid angle: pdf = pdf_uv / (2 pi^2 sin(theta)) (equirectSolidAngleDensity); the
-// cell's pdf_uv is the cell count times the product of its two CDF intervals, the probability the
-// inversion gives it.
+// cellsPerTexelShift in environment_map.cpp), each cell weighted by the mean luminance of the
+// bilinear radiance over it x sin(theta at its centre), so that the uv density follows L
+// sin(theta), i.e. the radiance per solid angle. The mean of the bilinear interpolant over a cell
+// is a separable filter of the texel and its neighbours (1/8, 3/4, 1/8 for a whole texel); it is >
+// 0 wherever the interpolated radiance is, so light sampling alone is unbiased. Cells rather than
+// texels: at one cell per texel the edges of small bright lights, bright on one side of a texel and
+// dark on the other, made L / pdf swing across the texel (noise at 16/64/256 spp, matte_white
+// studio: 0.0781/0.0306/0.0142 at 1 cell, 0.0541/0.0188/0.0068 at 4x4). Two levels, so that the
+// tables stay small: a texel is drawn with the probability of its cells' total weight, then one of
+// its cells with the cells' weights quantized to 8 bits relative to the texel's brightest (a weight
+// > 0 stays >= 1, so every cell the radiance reaches can be drawn). The density is the product of
+// the two probabilities, the one sample() draws with. A full grid of cell CDFs (2048 x 1024 doubles
+// for a 512 x 256 map, with its guide and density 34 MB) missed the caches on most light samples
+// and on every MIS density lookup: 40% of a sphere path's time went to those loads (perf), and the
+// same paths at one cell per texel ran 1.55x as fast. One 2D point draws a direction by inverting
+// two CDFs (pbrt-v4 PiecewiseConstant2D::Sample): its y picks the texel row from the marginal CDF,
+// its x the column from that row's conditional CDF; each coordinate's offset inside the interval it
+// fell in then picks the cell row (y) and the cell in that row (x) within the texel the same way,
+// and what is left of the offsets is the position inside the cell. The inversion is monotone in
+// each coordinate, so the stratification of the sampler's 2D points carries over to the directions
+// (Walker's alias method, used before, scrambled the texel choice and took four numbers). Each
+// texel-level inversion starts from a guide table (Chen and Asau 1974, "indexed search"): guide[k]
+// is the interval that holds (k - 1) / G, so the forward search walks about one interval. The CDFs
+// are doubles: near the end of a float CDF (values ~1, spacing 6e-8) a dim texel's interval would
+// round to nothing and never be drawn although its density is > 0. Density per solid angle: pdf =
+// pdf_uv / (2 pi^2 sin(theta)) (equirectSolidAngleDensity); a cell's pdf_uv is the cell count times
+// its probability: the product of its texel's two CDF intervals and its own quantized weight over
+// the texel's total.
 //
 // Directions map to uv with the rasterizer's equirectUvFromDirection (equirect.glsl).
 //
@@ -66,6 +74,9 @@ class EnvironmentMap {
 
     int width() const { return width_; }
     int height() const { return height_; }
+    // The sampling density's grid of cells (the header's note): cellsX() x cellsY() over [0, 1]^2.
+    int cellsX() const { return cellsX_; }
+    int cellsY() const { return cellsY_; }
 
     // Bilinear radiance at a map-frame direction / at equirect uv.
     glm::vec3 lookup(glm::vec3 direction) const;
@@ -84,22 +95,38 @@ class EnvironmentMap {
   private:
     float pdfUv(glm::vec2 uv, float sinTheta) const;  // per unit solid angle, at equirect uv
 
+    // Per texel, the second level of the density (the header's note), in one 32-byte record so
+    // that a density lookup reads one cache line: the texel's probability as a density over its
+    // uv area, and its cells' quantized weights (cell row i, column j at i * k + j).
+    struct alignas(32) TexelCells {
+        float pdfUv;         // P(texel) W H
+        uint16_t total;      // sum of the weights (> 0)
+        uint16_t rowEnd[4];  // prefix sums of the cell rows' weights; rowEnd[k - 1] = total
+        uint8_t weight[16];  // k x k used
+    };
+    static_assert(sizeof(TexelCells) == 32);
+    // The density per unit uv of cell `cell` of a texel (the same arithmetic for sample and pdf).
+    float cellDensityUv(const TexelCells& cells, int cell) const {
+        return cells.pdfUv *
+               (float(cellsPerTexelArea_ * int(cells.weight[cell])) / float(cells.total));
+    }
+
     int width_;
     int height_;
-    int cellsX_;  // the density's grid (cellsPerTexel in environment_map.cpp)
+    int cellShift_;          // log2 of the cells per texel side, k (cellsPerTexelShift in
+                             // environment_map.cpp)
+    int cellsPerTexelArea_;  // k * k
+    int cellsX_;             // the density's grid, W k x H k
     int cellsY_;
-    std::vector<glm::vec3> texels_;  // (W + 1) x (H + 1), padded for lookupUv (constructor)
-    std::vector<float> pdfUv_;       // per cell: density per unit uv area
-    // The inversion's tables (the header's note), over the cells: the marginal CDF over rows
-    // (cellsY + 1 values, 0 to 1) and its guide (cellsY entries), each row's conditional CDF
-    // (cellsX + 1 values per row) and guide (cellsX entries per row).
+    std::vector<glm::vec3> texels_;       // (W + 1) x (H + 1), padded for lookupUv (constructor)
+    std::vector<TexelCells> texelCells_;  // W x H
+    // The texel-level inversion's tables (the header's note): the marginal CDF over texel rows
+    // (H + 1 values, 0 to 1) and its guide (H entries), each row's conditional CDF (W + 1 values
+    // per row) and guide (W entries per row).
     std::vector<double> rowCdf_;
-    std::vector<uint32_t> rowGuide_;
+    std::vector<uint16_t> rowGuide_;
     std::vector<double> columnCdf_;
-    std::vector<uint32_t> columnGuide_;
-    // cellsX cellsY, the cell count that turns a probability into a density per unit uv area; 0 for
-    // a black map, whose tables are uniform only so that sampling stays in bounds.
-    double uvDensityScale_ = 0.0;
+    std::vector<uint16_t> columnGuide_;
 
     // sampleDirection's angles without sin/cos calls: a cell's centre angles from these tables,
     // turned by the small offset inside the cell (smallAngleSinCos). Only where the offsets stay
@@ -181,7 +208,7 @@ struct CdfInterval {
     float offset;
     double width;
 };
-inline CdfInterval invertGuidedCdf(const double* cdf, const uint32_t* guide, int n, float u) {
+inline CdfInterval invertGuidedCdf(const double* cdf, const uint16_t* guide, int n, float u) {
     const double ud = double(u);
     int i = int(guide[std::min(int(u * float(n)), n - 1)]);
     while (cdf[i + 1] <= ud) ++i;
@@ -191,15 +218,47 @@ inline CdfInterval invertGuidedCdf(const double* cdf, const uint32_t* guide, int
     return CdfInterval{i, offset, width};
 }
 
+// The interval of n <= 4 integer weights (prefix sums end[0..n), end[n - 1] = total > 0) that
+// u in [0, 1) falls in, and u's offset in it: the first level's inversion, in small. Intervals of
+// weight 0 are never returned (their end equals the one before). Branch-free: the count of ends
+// at or below u total.
+struct SmallInterval {
+    int index;
+    float offset;
+};
+inline SmallInterval invertSmallCdf(const uint16_t* end, int n, float u) {
+    const float total = float(end[n - 1]);
+    // u total may round up to total (u < 1): keep it below, where the last weight > 0 ends.
+    const float target = std::min(u * total, total * 0.99999994f);
+    int index = 0;
+    for (int i = 0; i + 1 < n; ++i) index += float(end[i]) <= target ? 1 : 0;
+    const float start = index > 0 ? float(end[index - 1]) : 0.0f;
+    const float offset = (target - start) / (float(end[index]) - start);
+    return SmallInterval{index, std::min(offset, 0.99999994f)};
+}
+
 inline EnvironmentSample EnvironmentMap::sampleDirection(glm::vec2 u) const {
     EnvironmentSample s;
-    const CdfInterval row = invertGuidedCdf(rowCdf_.data(), rowGuide_.data(), cellsY_, u.y);
-    const size_t y = size_t(row.index);
-    const CdfInterval column = invertGuidedCdf(&columnCdf_[y * (size_t(cellsX_) + 1)],
-                                               &columnGuide_[y * size_t(cellsX_)], cellsX_, u.x);
-    const size_t x = size_t(column.index);
-    const float uX = column.offset, uY = row.offset;
-    float pdfUv = float(row.width * column.width * uvDensityScale_);
+    const CdfInterval row = invertGuidedCdf(rowCdf_.data(), rowGuide_.data(), height_, u.y);
+    const size_t ty = size_t(row.index);
+    const CdfInterval column = invertGuidedCdf(&columnCdf_[ty * (size_t(width_) + 1)],
+                                               &columnGuide_[ty * size_t(width_)], width_, u.x);
+    const size_t tx = size_t(column.index);
+    const TexelCells& cells = texelCells_[ty * size_t(width_) + tx];
+    // The cell row from y's offset, then the cell in that row from x's.
+    const int k = 1 << cellShift_;
+    const SmallInterval cellRow = invertSmallCdf(cells.rowEnd, k, row.offset);
+    uint16_t columnEnd[4] = {};
+    int sum = 0;
+    for (int j = 0; j < k; ++j) {
+        sum += cells.weight[cellRow.index * k + j];
+        columnEnd[j] = uint16_t(sum);
+    }
+    const SmallInterval cellColumn = invertSmallCdf(columnEnd, k, column.offset);
+    const size_t x = (tx << cellShift_) + size_t(cellColumn.index);
+    const size_t y = (ty << cellShift_) + size_t(cellRow.index);
+    const float uX = cellColumn.offset, uY = cellRow.offset;
+    const float pdfUv = cellDensityUv(cells, cellRow.index * k + cellColumn.index);
     glm::vec2 uv((float(x) + uX) / float(cellsX_), (float(y) + uY) / float(cellsY_));
     float jacobian;
     if (angleTables_) {
@@ -234,7 +293,10 @@ inline float EnvironmentMap::pdfUv(glm::vec2 uv, float sinTheta) const {
     int y = glm::clamp(int(uv.y * float(cellsY_)), 0, cellsY_ - 1);
     float jacobian = shading::equirectSolidAngleDensityFromSin(sinTheta);
     if (!(jacobian > 0.0f)) return 0.0f;
-    return pdfUv_[size_t(y) * size_t(cellsX_) + size_t(x)] / jacobian;
+    const int mask = (1 << cellShift_) - 1;
+    const TexelCells& cells =
+        texelCells_[size_t(y >> cellShift_) * size_t(width_) + size_t(x >> cellShift_)];
+    return cellDensityUv(cells, ((y & mask) << cellShift_) + (x & mask)) / jacobian;
 }
 
 // sin(theta) of a unit direction is sqrt(x^2 + z^2): no sin(v pi) after the uv mapping.

@@ -136,6 +136,63 @@ TEST(EnvironmentMap, CdfInversionIsMonotoneAndSkipsBlackTexels) {
     }
 }
 
+// The two-level draw (a texel by its CDFs, then a cell of it by the cells' quantized weights)
+// draws every cell as often as its density says: counts of 2e6 draws per cell against
+// N pdf_uv / (cellsX cellsY), on a map with sharp edges (a bright 2 x 1 texel patch, black
+// columns, a dim band), where the cells of one texel differ most. Cells of density 0 are never
+// drawn; every cell expected 20 or more times is within 5 standard deviations of its count
+// (measured: 1640 such cells, worst 3.26, about the largest of that many normal deviates).
+TEST(EnvironmentMap, CellsAreDrawnAsOftenAsTheirDensity) {
+    const int w = 16, h = 8;
+    Image img(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            float value = 0.1f + 0.05f * float((x * 3 + y * 5) % 4);
+            if (x >= 6 && x <= 7 && y == 3) value = 40.0f;
+            if (x >= 11 && x <= 12) value = 0.0f;
+            if (y == 7) value *= 1e-3f;
+            img.at(x, y) = glm::vec4(value, value, value, 1.0f);
+        }
+    trace::EnvironmentMap map(img);
+    const int cx = map.cellsX(), cy = map.cellsY();
+    ASSERT_EQ(cx, 4 * w);  // 4 x 4 cells per texel on maps up to 512 texels wide
+    std::vector<int> counts(size_t(cx) * size_t(cy), 0);
+    Pcg32 rng(11);
+    const int n = 2000000;
+    for (int i = 0; i < n; ++i) {
+        trace::EnvironmentSample s =
+            map.sampleDirection(glm::vec2(rng.nextFloat(), rng.nextFloat()));
+        ASSERT_GT(s.pdf, 0.0f);
+        int x = std::min(int(s.uv.x * float(cx)), cx - 1);
+        int y = std::min(int(s.uv.y * float(cy)), cy - 1);
+        ++counts[size_t(y) * size_t(cx) + size_t(x)];
+    }
+    double worst = 0.0;
+    int zeroDensityDraws = 0, checked = 0;
+    for (int y = 0; y < cy; ++y)
+        for (int x = 0; x < cx; ++x) {
+            glm::vec2 uv((float(x) + 0.5f) / float(cx), (float(y) + 0.5f) / float(cy));
+            glm::vec3 d = shading::equirectDirectionFromUv(uv);
+            float sinTheta = std::sqrt(d.x * d.x + d.z * d.z);
+            // pdf per unit uv = pdf per solid angle x 2 pi^2 sin(theta) (equirect.glsl).
+            double pdfUv = double(map.pdf(d)) * 2.0 * double(shading::PI) * double(shading::PI) *
+                           double(sinTheta);
+            double expected = double(n) * pdfUv / double(cx * cy);
+            int count = counts[size_t(y) * size_t(cx) + size_t(x)];
+            if (pdfUv == 0.0) {
+                zeroDensityDraws += count;
+                continue;
+            }
+            if (expected < 20.0) continue;
+            ++checked;
+            worst = std::max(worst, std::abs(double(count) - expected) / std::sqrt(expected));
+        }
+    EXPECT_EQ(zeroDensityDraws, 0);
+    EXPECT_GT(checked, 1000);
+    EXPECT_LT(worst, 5.0);
+    std::printf("cells checked %d, worst %.2f sigma\n", checked, worst);
+}
+
 TEST(EnvironmentMap, BlackMapHasNoSamples) {
     trace::EnvironmentMap map(constantEnvironment(0.0f));
     trace::EnvironmentSample s = map.sample(glm::vec2(0.5f, 0.5f));
