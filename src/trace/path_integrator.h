@@ -107,6 +107,15 @@ struct PathIntegrator {
         float etaScale = 1.0f;
         float bsdfPdf = 0.0f;  // density of the BSDF sample that produced `ray`
         for (int depth = 0;; ++depth) {
+            if (depth == maxDepth) break;
+            // The light sample's direction first: it does not depend on the surface, and its
+            // table reads (the CDFs, the texel's cells) then overlap the frame's arithmetic
+            // instead of stalling the path (perf: those loads were a third of a sphere path's
+            // time). One 2D point: the map's CDF inversion takes the texel, the cell and the
+            // position in it from its two coordinates (environment_map.h).
+            EnvironmentSample ls;
+            if (strategy != Strategy::BsdfOnly)
+                ls = environment.map->sampleDirection(sampler.next2D());
             SurfaceFrame surface = geometry->frame(ray, hit);
             // Where the interpolated shading normal and the facet disagree about the side the
             // ray arrives from (silhouettes of coarse meshes), the facet's normal shades: else a
@@ -125,37 +134,30 @@ struct PathIntegrator {
                 wo.y = -wo.y;
                 wo.z = -wo.z;
             }
-            if (depth == maxDepth) break;
             // The wo-only terms (lobe probabilities, the Kulla-Conty loss) once per vertex.
             const shading::BsdfVertex vertex = shading::makeBsdfVertex(bsdf, wo);
 
             // Next-event estimation: one environment sample, shadow-tested.
-            if (strategy != Strategy::BsdfOnly) {
-                // One 2D point: the map's CDF inversion takes the texel and the position in it
-                // from its two coordinates (environment_map.h).
-                EnvironmentSample ls = environment.map->sampleDirection(sampler.next2D());
-                if (ls.pdf > 0.0f) {
-                    glm::vec3 wiWorld = environment.toWorld(ls.direction);
-                    glm::vec3 wi = frame.toLocal(wiWorld);
-                    // An opaque BSDF is 0 at or below the grazing cosine (evalBsdfVertex), where
-                    // about half of a convex surface's light samples land: skip its value.
-                    if (!opaque() || wi.z > shading::BSDF_COS_EPSILON) {
-                        // The value and the MIS density together: they share the half vector and
-                        // GGX's D (the density is wasted only on shadowed samples, where the
-                        // occlusion ray costs far more).
-                        const shading::BsdfValue value =
-                            shading::evalPdfBsdfVertex(bsdf, vertex, wi);
-                        const glm::vec3 f = value.f;
-                        if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) {
-                            if (!geometry->occluded(spawn(surface, wiWorld), kInfinity)) {
-                                float weight = 1.0f;
-                                if (strategy == Strategy::Mis)
-                                    weight = powerHeuristic(ls.pdf, value.pdf);
-                                // The radiance only now: most samples ended above (below the
-                                // horizon or shadowed), and lookupUv is the same either way.
-                                L += beta * f * (std::abs(wi.z) * weight / ls.pdf) *
-                                     environment.map->lookupUv(ls.uv);
-                            }
+            if (strategy != Strategy::BsdfOnly && ls.pdf > 0.0f) {
+                glm::vec3 wiWorld = environment.toWorld(ls.direction);
+                glm::vec3 wi = frame.toLocal(wiWorld);
+                // An opaque BSDF is 0 at or below the grazing cosine (evalBsdfVertex), where
+                // about half of a convex surface's light samples land: skip its value.
+                if (!opaque() || wi.z > shading::BSDF_COS_EPSILON) {
+                    // The value and the MIS density together: they share the half vector and
+                    // GGX's D (the density is wasted only on shadowed samples, where the
+                    // occlusion ray costs far more).
+                    const shading::BsdfValue value = shading::evalPdfBsdfVertex(bsdf, vertex, wi);
+                    const glm::vec3 f = value.f;
+                    if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) {
+                        if (!geometry->occluded(spawn(surface, wiWorld), kInfinity)) {
+                            float weight = 1.0f;
+                            if (strategy == Strategy::Mis)
+                                weight = powerHeuristic(ls.pdf, value.pdf);
+                            // The radiance only now: most samples ended above (below the
+                            // horizon or shadowed), and lookupUv is the same either way.
+                            L += beta * f * (std::abs(wi.z) * weight / ls.pdf) *
+                                 environment.map->lookupUv(ls.uv);
                         }
                     }
                 }
@@ -173,6 +175,7 @@ struct PathIntegrator {
                 u = glm::vec3(uLobe, uDirection.x, uDirection.y);
             }
             shading::BsdfSample bs = shading::sampleBsdfVertex(bsdf, vertex, u);
+
             if (!(bs.pdf > 0.0f)) break;
             glm::vec3 throughput = bs.f * (std::abs(bs.wi.z) / bs.pdf);
             if (!(throughput.x > 0.0f || throughput.y > 0.0f || throughput.z > 0.0f)) break;
