@@ -8,33 +8,38 @@
 // Sampling: a piecewise-constant 2D density (pbrt-v4's PiecewiseConstant2D over an
 // ImageInfiniteLight) over a grid of cells finer than the texels (up to 4 x 4 per texel,
 // cellsPerTexelShift in environment_map.cpp), each cell weighted by the mean luminance of the
-// bilinear radiance over it x sin(theta at its centre), so that the uv density follows L
-// sin(theta), i.e. the radiance per solid angle. The mean of the bilinear interpolant over a cell
-// is a separable filter of the texel and its neighbours (1/8, 3/4, 1/8 for a whole texel); it is >
-// 0 wherever the interpolated radiance is, so light sampling alone is unbiased. Cells rather than
-// texels: at one cell per texel the edges of small bright lights, bright on one side of a texel and
-// dark on the other, made L / pdf swing across the texel (noise at 16/64/256 spp, matte_white
-// studio: 0.0781/0.0306/0.0142 at 1 cell, 0.0541/0.0188/0.0068 at 4x4). Two levels, so that the
-// tables stay small: a texel is drawn with the probability of its cells' total weight, then one of
-// its cells with the cells' weights quantized to 8 bits relative to the texel's brightest (a weight
-// > 0 stays >= 1, so every cell the radiance reaches can be drawn). The density is the product of
-// the two probabilities, the one sample() draws with. A full grid of cell CDFs (2048 x 1024 doubles
-// for a 512 x 256 map, with its guide and density 34 MB) missed the caches on most light samples
-// and on every MIS density lookup: 40% of a sphere path's time went to those loads (perf), and the
-// same paths at one cell per texel ran 1.55x as fast. One 2D point draws a direction by inverting
-// two CDFs (pbrt-v4 PiecewiseConstant2D::Sample): its y picks the texel row from the marginal CDF,
-// its x the column from that row's conditional CDF; each coordinate's offset inside the interval it
-// fell in then picks the cell row (y) and the cell in that row (x) within the texel the same way,
-// and what is left of the offsets is the position inside the cell. The inversion is monotone in
-// each coordinate, so the stratification of the sampler's 2D points carries over to the directions
-// (Walker's alias method, used before, scrambled the texel choice and took four numbers). Each
-// texel-level inversion starts from a guide table (Chen and Asau 1974, "indexed search"): guide[k]
-// is the interval that holds (k - 1) / G, so the forward search walks about one interval. The CDFs
-// are doubles: near the end of a float CDF (values ~1, spacing 6e-8) a dim texel's interval would
-// round to nothing and never be drawn although its density is > 0. Density per solid angle: pdf =
-// pdf_uv / (2 pi^2 sin(theta)) (equirectSolidAngleDensity); a cell's pdf_uv is the cell count times
-// its probability: the product of its texel's two CDF intervals and its own quantized weight over
-// the texel's total.
+// bilinear radiance over it x sin(theta at its centre), so that the uv density follows
+// L sin(theta), i.e. the radiance per solid angle. The mean of the bilinear interpolant over a
+// cell is a separable filter of the texel and its neighbours (1/8, 3/4, 1/8 for a whole texel);
+// it is > 0 wherever the interpolated radiance is, so light sampling alone is unbiased. Cells
+// rather than texels: at one cell per texel the edges of small bright lights, bright on one side
+// of a texel and dark on the other, made L / pdf swing across the texel (noise at 16/64/256 spp,
+// matte_white studio: 0.0781/0.0306/0.0142 at 1 cell, 0.0541/0.0188/0.0068 at 4x4).
+//
+// Two levels, so that the tables stay small: a texel is drawn with the probability of its cells'
+// total weight, then one of its cells with the cells' weights quantized to 8 bits against the
+// texel's brightest (a weight > 0 stays >= 1, so every cell the radiance reaches can be drawn).
+// The density is the product of the two probabilities, the one sample() draws with. A single
+// level over the whole grid (2048 x 1024 cells for a 512 x 256 map: its CDFs, guide and density
+// 34 MB) missed the caches on most light samples and on every MIS density lookup: perf put 40%
+// of a sphere path's time on those loads, and the same paths at one cell per texel ran about
+// 1.5x as fast.
+//
+// One 2D point draws a direction by inverting CDFs (pbrt-v4 PiecewiseConstant2D::Sample): its y
+// picks the texel row from the marginal CDF, its x the column from that row's conditional CDF;
+// each coordinate's offset inside the interval it fell in then picks the cell row (y) and the
+// cell in that row (x) within the texel the same way, and what is left of the offsets is the
+// position inside the cell. The inversion is monotone in each coordinate, so the stratification
+// of the sampler's 2D points carries over to the directions (Walker's alias method, used before,
+// scrambled the texel choice and took four numbers). Each texel-level inversion starts from a
+// guide table (Chen and Asau 1974, "indexed search"): guide[k] is the interval that holds
+// (k - 1) / G, so the forward search walks about one interval. The CDFs are doubles: near the end
+// of a float CDF (values ~1, spacing 6e-8) a dim texel's interval would round to nothing and
+// never be drawn although its density is > 0.
+//
+// Density per solid angle: pdf = pdf_uv / (2 pi^2 sin(theta)) (equirectSolidAngleDensity); a
+// cell's pdf_uv is the cell count times its probability: the product of its texel's two CDF
+// intervals and its own quantized weight over the texel's total.
 //
 // Directions map to uv with the rasterizer's equirectUvFromDirection (equirect.glsl).
 //
@@ -113,8 +118,7 @@ class EnvironmentMap {
 
     int width_;
     int height_;
-    int cellShift_;          // log2 of the cells per texel side, k (cellsPerTexelShift in
-                             // environment_map.cpp)
+    int cellShift_;          // log2 k, k the cells per texel side (cellsPerTexelShift)
     int cellsPerTexelArea_;  // k * k
     int cellsX_;             // the density's grid, W k x H k
     int cellsY_;

@@ -110,9 +110,10 @@ struct PathIntegrator {
             if (depth == maxDepth) break;
             // The light sample's direction first: it does not depend on the surface, and its
             // table reads (the CDFs, the texel's cells) then overlap the frame's arithmetic
-            // instead of stalling the path (perf: those loads were a third of a sphere path's
-            // time). One 2D point: the map's CDF inversion takes the texel, the cell and the
-            // position in it from its two coordinates (environment_map.h).
+            // instead of stalling the path (`trace` of the canonical sphere at 2048 spp, five
+            // alternated runs: 3.73-3.99 s against 3.99-5.03 s). One 2D point: the map's CDF
+            // inversion takes the texel, the cell and the position in it from its two
+            // coordinates (environment_map.h).
             EnvironmentSample ls;
             if (strategy != Strategy::BsdfOnly)
                 ls = environment.map->sampleDirection(sampler.next2D());
