@@ -71,7 +71,6 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
     }
     cellShift_ = cellsPerTexelShift(width_);
     const int k = 1 << cellShift_;
-    cellsPerTexelArea_ = k * k;
     cellsX_ = width_ * k;
     cellsY_ = height_ * k;
     // The tables of sampleDirection's angles (environment_map.h); in double, rounded once.
@@ -157,23 +156,21 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
             const size_t t = size_t(ty) * size_t(width_) + size_t(tx);
             texelWeight[t] = sum;
             TexelCells& record = texelCells_[t];
-            int quantizedTotal = 0;
+            // A texel of weight 0 is never drawn; uniform weights keep its record valid.
+            auto quantized = [&](double w) {
+                if (!(brightest > 0.0)) return 1;
+                if (!(w > 0.0)) return 0;
+                return std::max(1, int(std::lround(kCellWeightLevels * w / brightest)));
+            };
+            int rowEnd = 0;
             for (int i = 0; i < k; ++i) {
                 for (int j = 0; j < k; ++j) {
-                    // A texel of weight 0 is never drawn; uniform weights keep its record valid.
-                    const double w = cellWeight(i, j);
-                    const int q =
-                        brightest > 0.0
-                            ? (w > 0.0 ? std::max(
-                                             1, int(std::lround(kCellWeightLevels * w / brightest)))
-                                       : 0)
-                            : 1;
+                    const int q = quantized(cellWeight(i, j));
                     record.weight[i * k + j] = uint8_t(q);
-                    quantizedTotal += q;
+                    rowEnd += q;
                 }
-                record.rowEnd[i] = uint16_t(quantizedTotal);
+                record.rowEnd[i] = uint16_t(rowEnd);
             }
-            record.total = uint16_t(quantizedTotal);
         }
     }
     // The texel-level CDFs of the inversion (header): each texel row's conditional CDF over its

@@ -105,22 +105,21 @@ class EnvironmentMap {
     // uv area, and its cells' quantized weights (cell row i, column j at i * k + j).
     struct alignas(32) TexelCells {
         float pdfUv;         // P(texel) W H
-        uint16_t total;      // sum of the weights (> 0)
-        uint16_t rowEnd[4];  // prefix sums of the cell rows' weights; rowEnd[k - 1] = total
+        uint16_t rowEnd[4];  // prefix sums of the cell rows' weights; rowEnd[k - 1] = the total
         uint8_t weight[16];  // k x k used
     };
     static_assert(sizeof(TexelCells) == 32);
     // The density per unit uv of cell `cell` of a texel (the same arithmetic for sample and pdf).
     float cellDensityUv(const TexelCells& cells, int cell) const {
-        return cells.pdfUv *
-               (float(cellsPerTexelArea_ * int(cells.weight[cell])) / float(cells.total));
+        const int cellsPerTexel = 1 << (2 * cellShift_);
+        return cells.pdfUv * (float(cellsPerTexel * int(cells.weight[cell])) /
+                              float(cells.rowEnd[(1 << cellShift_) - 1]));
     }
 
     int width_;
     int height_;
-    int cellShift_;          // log2 k, k the cells per texel side (cellsPerTexelShift)
-    int cellsPerTexelArea_;  // k * k
-    int cellsX_;             // the density's grid, W k x H k
+    int cellShift_;  // log2 k, k the cells per texel side (cellsPerTexelShift)
+    int cellsX_;     // the density's grid, W k x H k
     int cellsY_;
     std::vector<glm::vec3> texels_;       // (W + 1) x (H + 1), padded for lookupUv (constructor)
     std::vector<TexelCells> texelCells_;  // W x H
@@ -204,6 +203,9 @@ inline EnvironmentSample EnvironmentMap::sample(glm::vec2 u) const {
     return s;
 }
 
+// The largest float below 1: an offset that rounds up to 1 is clamped to it.
+constexpr float kOneMinusEpsilon = 0.99999994f;
+
 // The interval i of the CDF `cdf` (n + 1 nondecreasing values from 0 to 1) with
 // cdf[i] <= u < cdf[i + 1], from its guide table, and u's offset in it ([0, 1)) and its width.
 // Intervals of width 0 are never returned: u >= cdf[i] = cdf[i + 1] walks on.
@@ -217,8 +219,8 @@ inline CdfInterval invertGuidedCdf(const double* cdf, const uint16_t* guide, int
     int i = int(guide[std::min(int(u * float(n)), n - 1)]);
     while (cdf[i + 1] <= ud) ++i;
     const double width = cdf[i + 1] - cdf[i];
-    // The largest float below 1: the quotient may round up to 1 for u just below cdf[i + 1].
-    const float offset = std::min(float((ud - cdf[i]) / width), 0.99999994f);
+    // The quotient may round up to 1 for u just below cdf[i + 1].
+    const float offset = std::min(float((ud - cdf[i]) / width), kOneMinusEpsilon);
     return CdfInterval{i, offset, width};
 }
 
@@ -233,12 +235,12 @@ struct SmallInterval {
 inline SmallInterval invertSmallCdf(const uint16_t* end, int n, float u) {
     const float total = float(end[n - 1]);
     // u total may round up to total (u < 1): keep it below, where the last weight > 0 ends.
-    const float target = std::min(u * total, total * 0.99999994f);
+    const float target = std::min(u * total, total * kOneMinusEpsilon);
     int index = 0;
     for (int i = 0; i + 1 < n; ++i) index += float(end[i]) <= target ? 1 : 0;
     const float start = index > 0 ? float(end[index - 1]) : 0.0f;
     const float offset = (target - start) / (float(end[index]) - start);
-    return SmallInterval{index, std::min(offset, 0.99999994f)};
+    return SmallInterval{index, std::min(offset, kOneMinusEpsilon)};
 }
 
 inline EnvironmentSample EnvironmentMap::sampleDirection(glm::vec2 u) const {
