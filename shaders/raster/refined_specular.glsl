@@ -48,7 +48,7 @@ struct RefineSampling {
     vec3 wo;            // V in (T, B, N)
     vec2 rotation;      // this pixel's Cranley-Patterson rotation of the point set
     uint passes, samplesPerPass;
-    float totalSamples;  // N = P S
+    uint totalSamples;  // N = P S
     float uvTexelArea;   // 1 / (W H): an equirect texel's area in uv
 };
 
@@ -70,7 +70,7 @@ RefineSampling refineSampling(vec3 N, vec3 T, vec3 B, vec3 V) {
     s.rotation = vec2(float(h >> 8), float(g >> 8)) * (1.0f / 16777216.0f);
     s.passes = max(uRefinePasses, 1u);
     s.samplesPerPass = max(uRefineSamples, 1u);
-    s.totalSamples = float(s.passes * s.samplesPerPass);
+    s.totalSamples = s.passes * s.samplesPerPass;
     vec2 texels = vec2(textureSize(uEquirect, 0));
     s.uvTexelArea = 1.0f / (texels.x * texels.y);
     return s;
@@ -78,8 +78,7 @@ RefineSampling refineSampling(vec3 N, vec3 T, vec3 B, vec3 V) {
 
 // Point i of this pass.
 vec2 refinePoint(RefineSampling s, uint i) {
-    uint total = s.samplesPerPass * s.passes;
-    return fract(hammersley(i * s.passes + uRefinePass, total) + s.rotation);
+    return fract(hammersley(i * s.passes + uRefinePass, s.totalSamples) + s.rotation);
 }
 
 // The equirect's radiance toward world direction d for a sample of density pdf (per sr) among
@@ -87,7 +86,7 @@ vec2 refinePoint(RefineSampling s, uint i) {
 vec3 refineRadiance(RefineSampling s, vec3 d, float pdf) {
     vec3 e = envDirection(d);
     float texel = s.uvTexelArea * equirectSolidAngleDensityFromSin(safeSqrt(1.0f - e.y * e.y));
-    float share = 1.0f / (s.totalSamples * max(pdf, 1e-8f));
+    float share = 1.0f / (float(s.totalSamples) * max(pdf, 1e-8f));
     float lod = max(0.5f * log2(share / max(texel, 1e-12f)) + kRefineLodBias, 0.0f);
     return textureLod(uEquirect, equirectUvFromDirection(e), lod).rgb;
 }

@@ -32,6 +32,7 @@ class Program {
     GLint location(const char* name) const { return glGetUniformLocation(id_, name); }
     // Setters for the program in use (silently ignore uniforms the compiler removed).
     void set(const char* name, int value) const { glUniform1i(location(name), value); }
+    void set(const char* name, unsigned value) const { glUniform1ui(location(name), value); }
     void set(const char* name, float value) const { glUniform1f(location(name), value); }
     void set(const char* name, glm::vec2 v) const { glUniform2f(location(name), v.x, v.y); }
     void set(const char* name, glm::vec3 v) const { glUniform3f(location(name), v.x, v.y, v.z); }

@@ -358,10 +358,10 @@ void Renderer::drawModel(const Scene& scene, const CameraFrame& frame,
         shadingProgram(params, sphere_, scene.environmentRotationDeg != 0.0f, refine.passes > 0);
     shading.use();
     if (refine.passes > 0) {
-        glUniform1ui(shading.location("uRefinePass"), static_cast<GLuint>(refine.pass));
-        glUniform1ui(shading.location("uRefinePasses"), static_cast<GLuint>(refine.passes));
-        glUniform1ui(shading.location("uRefineSamples"),
-                     static_cast<GLuint>(std::max(kRefineSamples / refine.passes, 1)));
+        shading.set("uRefinePass", static_cast<unsigned>(refine.pass));
+        shading.set("uRefinePasses", static_cast<unsigned>(refine.passes));
+        shading.set("uRefineSamples",
+                    static_cast<unsigned>(std::max(kRefineSamples / refine.passes, 1)));
     }
     shading.set("uViewProjection", viewProjection);
     shading.set("uEye", frame.eye);
