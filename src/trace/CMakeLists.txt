@@ -3,6 +3,7 @@ find_package(embree 3 REQUIRED)
 add_library(pbr_trace STATIC
     environment_map.cpp
     mesh_geometry.cpp
+    path_sampler.cpp
     progress.cpp
     sphere_geometry.cpp
     tracer.cpp)

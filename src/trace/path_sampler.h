@@ -118,7 +118,9 @@ inline uint32_t hashCombine(uint32_t seed, uint32_t v) {
 
 // 32-bit fixed point -> float in [0, 1): the top 24 bits, exactly representable, never 1.
 inline float toFloat(uint32_t bits) {
-    return float(bits >> 8) * 0x1p-24f;
+    // Through int32: the same value (it is below 2^24), and a vector conversion on x86, where
+    // unsigned ones take a sequence (SampleBlock::fill).
+    return float(int32_t(bits >> 8)) * 0x1p-24f;
 }
 
 inline constexpr std::array<uint16_t, 4096> kReversed12 = [] {
@@ -181,6 +183,55 @@ class PixelSeeds {
     std::array<glm::uvec3, kQmcRequests> request_;
 };
 
+// The 2D QMC points of a run of one pixel's consecutive samples, request by request: the first
+// sample of the run that asks for request r computes r's points for every sample of the run in
+// one loop, which the compiler vectorizes (8 samples per AVX2 instruction). The scalar chain of
+// hashes, bit reversals and table reads was 17% of a canonical sphere path's instructions; by
+// runs, 1298 -> 1226 instructions per path (callgrind, `bench trace --size 64 --spp 64 --threads
+// 1 --reference-spp 1 --max-spp 1`). The points are PathSampler::next2D's, bit for bit
+// (tests/trace/path_sampler_test.cpp). A run's samples that never reach request r (those that
+// miss the model) cost one vector lane each.
+class SampleBlock {
+  public:
+    static constexpr int kMaxSamples = 64;
+    static constexpr uint32_t kQmcRequests = PixelSeeds::kQmcRequests;
+
+    // Samples first .. first + count - 1 (1 <= count <= kMaxSamples) of the pixel whose seeds are
+    // `pixel`, which must outlive the block.
+    SampleBlock(PixelSeeds& pixel, uint32_t first, int count)
+        : pixel_(&pixel), first_(first), count_(count) {
+        assert(count >= 1 && count <= kMaxSamples);
+    }
+    SampleBlock(const SampleBlock&) = delete;
+    SampleBlock& operator=(const SampleBlock&) = delete;
+
+    // Request `request`'s point (request < kQmcRequests) for sample first + lane.
+    glm::vec2 point(uint32_t request, int lane) {
+        assert(request < kQmcRequests && lane >= 0 && lane < count_);
+        if (!(ready_ & (1u << request))) fill(request);
+        return glm::vec2(xs_[request][lane], ys_[request][lane]);
+    }
+    PixelSeeds& pixelSeeds() const { return *pixel_; }
+    // Whether the run is long enough for fill's vector loop (8 lanes): a shorter one (the first
+    // passes of `pbrview trace`, the GUI's one-sample passes) leaves its samplers to compute
+    // their own points, only for the requests each one reaches.
+    bool vectorized() const { return count_ >= kMinVectorSamples; }
+    static constexpr int kMinVectorSamples = 8;
+    uint32_t firstSample() const { return first_; }
+
+  private:
+    // Out of line (path_sampler.cpp, built for x86-64-v3 and the baseline like the tile loop):
+    // one loop over the run's samples.
+    void fill(uint32_t request);
+
+    PixelSeeds* pixel_;
+    uint32_t first_;
+    int count_;
+    uint32_t ready_ = 0;  // bit r: xs_[r] and ys_[r] hold request r's points
+    float xs_[kQmcRequests][kMaxSamples];
+    float ys_[kQmcRequests][kMaxSamples];
+};
+
 class PathSampler {
   public:
     static constexpr uint32_t kQmcRequests = PixelSeeds::kQmcRequests;
@@ -191,6 +242,14 @@ class PathSampler {
         : seeds_(&pixel),
           reversedIndex_(sobol::reverseBitsByTable(sampleIndex)),
           sampleIndex_(sampleIndex) {}
+    // Sample block.firstSample() + lane, whose 2D QMC points come from `block` (which must
+    // outlive the sampler): the same numbers as PathSampler(block.pixelSeeds(), that index).
+    PathSampler(SampleBlock& block, int lane)
+        : seeds_(&block.pixelSeeds()),
+          block_(block.vectorized() ? &block : nullptr),
+          lane_(lane),
+          reversedIndex_(sobol::reverseBitsByTable(block.firstSample() + uint32_t(lane))),
+          sampleIndex_(block.firstSample() + uint32_t(lane)) {}
     // The same sequence with a seed table of its own (tests and one-off callers).
     PathSampler(uint64_t pixelSeed, uint32_t sampleIndex)
         : owned_(std::in_place, pixelSeed),
@@ -215,6 +274,7 @@ class PathSampler {
             glm::uvec2 b = next2DBits();
             return glm::vec2(sobol::toFloat(b.x), sobol::toFloat(b.y));
         }
+        if (block_) return block_->point(request_++, lane_);
         glm::uvec2 r = scrambled2D();
         return glm::vec2(sobol::reversedToFloat(r.x), sobol::reversedToFloat(r.y));
     }
@@ -262,6 +322,8 @@ class PathSampler {
     // copies.
     std::optional<PixelSeeds> owned_;
     PixelSeeds* seeds_;
+    SampleBlock* block_ = nullptr;  // next2D's QMC points, where the tracer computes them by run
+    int lane_ = 0;
     uint32_t reversedIndex_;
     uint32_t request_ = 0;
     uint32_t sampleIndex_;

@@ -95,32 +95,40 @@ PBR_TRACE_KERNEL void renderTile(const PathIntegrator<Geometry>& integrator,
                 sumLum += l;
                 sumSq += l * l;
             };
-            if constexpr (kPacket == 1) {
-                for (int s = sampleBegin; s < sampleEnd; ++s) {
-                    PathSampler sampler(pixelSeeds, uint32_t(s));
-                    Ray ray = cameraRay(sampler);
-                    RayHit hit;
-                    bool found = integrator.geometry->intersect(
-                        ray, std::numeric_limits<float>::infinity(), hit);
-                    accumulate(ray, found, hit, sampler);
-                }
-            } else {
-                // The camera rays of up to kPacket samples at once (one packet), then their
-                // paths one after the other, in sample order.
-                for (int first = sampleBegin; first < sampleEnd; first += kPacket) {
-                    const int count = std::min(kPacket, sampleEnd - first);
-                    std::array<std::optional<PathSampler>, kPacket> samplers;
-                    std::array<Ray, kPacket> rays;
-                    std::array<RayHit, kPacket> hits;
-                    std::array<bool, kPacket> found;
-                    for (int i = 0; i < count; ++i)
-                        rays[size_t(i)] =
-                            cameraRay(samplers[size_t(i)].emplace(pixelSeeds, uint32_t(first + i)));
-                    integrator.geometry->intersectPacket(rays.data(), count, hits.data(),
-                                                         found.data());
-                    for (int i = 0; i < count; ++i)
-                        accumulate(rays[size_t(i)], found[size_t(i)], hits[size_t(i)],
-                                   *samplers[size_t(i)]);
+            // Runs of up to SampleBlock::kMaxSamples samples share their QMC points' arithmetic
+            // (SampleBlock); a multiple of kPacket, so packets never straddle two runs.
+            static_assert(SampleBlock::kMaxSamples % kPacket == 0);
+            for (int runBegin = sampleBegin; runBegin < sampleEnd;
+                 runBegin += SampleBlock::kMaxSamples) {
+                const int runEnd = std::min(runBegin + SampleBlock::kMaxSamples, sampleEnd);
+                SampleBlock run(pixelSeeds, uint32_t(runBegin), runEnd - runBegin);
+                if constexpr (kPacket == 1) {
+                    for (int s = runBegin; s < runEnd; ++s) {
+                        PathSampler sampler(run, s - runBegin);
+                        Ray ray = cameraRay(sampler);
+                        RayHit hit;
+                        bool found = integrator.geometry->intersect(
+                            ray, std::numeric_limits<float>::infinity(), hit);
+                        accumulate(ray, found, hit, sampler);
+                    }
+                } else {
+                    // The camera rays of up to kPacket samples at once (one packet), then their
+                    // paths one after the other, in sample order.
+                    for (int first = runBegin; first < runEnd; first += kPacket) {
+                        const int count = std::min(kPacket, runEnd - first);
+                        std::array<std::optional<PathSampler>, kPacket> samplers;
+                        std::array<Ray, kPacket> rays;
+                        std::array<RayHit, kPacket> hits;
+                        std::array<bool, kPacket> found;
+                        for (int i = 0; i < count; ++i)
+                            rays[size_t(i)] =
+                                cameraRay(samplers[size_t(i)].emplace(run, first + i - runBegin));
+                        integrator.geometry->intersectPacket(rays.data(), count, hits.data(),
+                                                             found.data());
+                        for (int i = 0; i < count; ++i)
+                            accumulate(rays[size_t(i)], found[size_t(i)], hits[size_t(i)],
+                                       *samplers[size_t(i)]);
+                    }
                 }
             }
             rgb[index] += sum;

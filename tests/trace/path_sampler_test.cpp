@@ -100,6 +100,39 @@ TEST(PathSampler, SharedPixelSeedsGiveEachSampleItsOwnSequence) {
     }
 }
 
+TEST(PathSampler, SampleBlocksGiveEachSampleItsOwnSequence) {
+    // The tracer's runs compute a request's points for all their samples at once (vectorized)
+    // the first time one sample asks; each sample must still draw exactly what a lone sampler
+    // draws, whatever the run's length and first index, the order its samples go in and how far
+    // each one reaches (past the QMC requests into PCG32 too).
+    const uint32_t firsts[] = {0u, 5u, 64u, 1000u, (1u << 20) + 3u, 0xFFFFFF00u};
+    const int counts[] = {1, 7, 8, 9, 31, 64};
+    for (uint32_t first : firsts) {
+        for (int count : counts) {
+            const uint64_t pixel = first + uint64_t(count);
+            PixelSeeds seeds(hashSeed(11, pixel));
+            SampleBlock run(seeds, first, count);
+            // Odd samples first, then even ones: a later sample may find its points computed.
+            for (int pass = 0; pass < 2; ++pass) {
+                for (int lane = 1 - pass; lane < count; lane += 2) {
+                    const uint32_t s = first + uint32_t(lane);
+                    PathSampler a(run, lane);
+                    PathSampler b(hashSeed(11, pixel), s);
+                    const uint32_t requests = (uint32_t(lane) * 7u + first) % 15u + 1u;
+                    for (uint32_t r = 0; r < requests; ++r) {
+                        if (r % 4 == 3) {
+                            ASSERT_EQ(a.next1D(), b.next1D()) << first << " " << lane << " " << r;
+                        } else {
+                            ASSERT_EQ(a.next2D(), b.next2D()) << first << " " << lane << " " << r;
+                        }
+                    }
+                    ASSERT_EQ(a.nextIndependent(), b.nextIndependent()) << first << " " << lane;
+                }
+            }
+        }
+    }
+}
+
 TEST(PathSampler, ReversedBytesAreReverseBits) {
     Pcg32 rng(3);
     for (int i = 0; i < 100000; ++i) {
