@@ -17,4 +17,7 @@ endif()
 target_link_libraries(pbr_trace PUBLIC pbr_core embree Threads::Threads)
 # -fno-math-errno: sqrt, log and friends never set errno here, so the compiler may inline them
 # (sqrtss without the libm call for negative arguments); results are unchanged.
-target_compile_options(pbr_trace PRIVATE ${PBR_SHARED_WARNINGS} -fno-math-errno)
+# -fno-trapping-math: nothing here reads the floating-point exception flags, so the compiler may
+# compute both sides of a branch and select (the sphere's camera-ray loop vectorizes only so:
+# sphereIntersect divides on one side); results are unchanged.
+target_compile_options(pbr_trace PRIVATE ${PBR_SHARED_WARNINGS} -fno-math-errno -fno-trapping-math)

@@ -3,6 +3,8 @@
 // the two (no virtual call per ray); TraceGeometry holds one of them.
 #pragma once
 
+#include <algorithm>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -43,6 +45,10 @@ struct SphereGeometry {
     // The tracer traces its camera rays one by one: the analytic test is cheaper than gathering
     // rays into packets.
     bool intersect(const Ray& ray, float tMax, RayHit& hit) const;
+    // The closest hits of `count` rays from `origin` along (dx[i], dy[i], dz[i]) with tMax =
+    // infinity (a pixel's camera rays): intersect() ray by ray, in a loop the compiler vectorizes.
+    void intersectCameraRays(glm::vec3 origin, const float* dx, const float* dy, const float* dz,
+                             int count, RayHit* hits, bool* found) const;
     bool occluded(const Ray& ray, float tMax) const;
     SurfaceFrame frame(const Ray& ray, const RayHit& hit) const;
     // Offset of a spawned ray's origin along the geometric normal: float rounding of |P| ~ 1.
@@ -54,7 +60,6 @@ struct SphereGeometry {
 // tangents likewise, then Gram-Schmidt against the shading normal.
 class MeshGeometry {
   public:
-    static constexpr int kCameraRaysPerPacket = kRayPacketSize;
     explicit MeshGeometry(const Mesh& mesh);  // throws pbr::Error for an empty/invalid mesh
     ~MeshGeometry();
     MeshGeometry(const MeshGeometry&) = delete;
@@ -65,6 +70,12 @@ class MeshGeometry {
     // (rtcIntersect8): the camera rays of one pixel share the BVH nodes they visit, so a packet
     // costs little more than one ray. The same hits as intersect() ray by ray.
     void intersectPacket(const Ray* rays, int count, RayHit* hits, bool* found) const;
+    // The closest hits of a pixel's `count` camera rays (from `origin` along (dx[i], dy[i],
+    // dz[i]), tMax = infinity): packets of kRayPacketSize where there are that many, else ray by
+    // ray (a pass of one or a few samples, the GUI's and the first ones of `pbrview trace`, costs
+    // less so).
+    void intersectCameraRays(glm::vec3 origin, const float* dx, const float* dy, const float* dz,
+                             int count, RayHit* hits, bool* found) const;
     bool occluded(const Ray& ray, float tMax) const;
     SurfaceFrame frame(const Ray& ray, const RayHit& hit) const;
     float epsilon() const { return epsilon_; }
@@ -91,6 +102,23 @@ inline bool SphereGeometry::intersect(const Ray& ray, float tMax, RayHit& hit) c
     hit.primitive = 0;
     hit.u = hit.v = 0.0f;
     return true;
+}
+
+inline void SphereGeometry::intersectCameraRays(glm::vec3 origin, const float* dx, const float* dy,
+                                                const float* dz, int count, RayHit* hits,
+                                                bool* found) const {
+    constexpr int kMaxRays = 64;
+    float t[kMaxRays];
+    for (int first = 0; first < count; first += kMaxRays) {
+        const int n = std::min(kMaxRays, count - first);
+        for (int i = 0; i < n; ++i)
+            t[i] = shading::sphereIntersect(origin,
+                                            glm::vec3(dx[first + i], dy[first + i], dz[first + i]));
+        for (int i = 0; i < n; ++i) {
+            found[first + i] = t[i] > 0.0f && t[i] < std::numeric_limits<float>::infinity();
+            hits[first + i] = RayHit{t[i], 0u, 0.0f, 0.0f};
+        }
+    }
 }
 
 inline bool SphereGeometry::occluded(const Ray& ray, float tMax) const {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -96,6 +97,24 @@ bool MeshGeometry::intersect(const Ray& ray, float tMax, RayHit& hit) const {
     hit.u = rayHit.hit.u;
     hit.v = rayHit.hit.v;
     return true;
+}
+
+void MeshGeometry::intersectCameraRays(glm::vec3 origin, const float* dx, const float* dy,
+                                       const float* dz, int count, RayHit* hits,
+                                       bool* found) const {
+    Ray rays[kRayPacketSize];
+    for (int first = 0; first < count; first += kRayPacketSize) {
+        const int n = std::min(kRayPacketSize, count - first);
+        for (int i = 0; i < n; ++i)
+            rays[i] = Ray{origin, glm::vec3(dx[first + i], dy[first + i], dz[first + i])};
+        if (count < kRayPacketSize) {
+            for (int i = 0; i < n; ++i)
+                found[first + i] =
+                    intersect(rays[i], std::numeric_limits<float>::infinity(), hits[first + i]);
+        } else {
+            intersectPacket(rays, n, hits + first, found + first);
+        }
+    }
 }
 
 void MeshGeometry::intersectPacket(const Ray* rays, int count, RayHit* hits, bool* found) const {

@@ -211,6 +211,17 @@ class SampleBlock {
         if (!(ready_ & (1u << request))) fill(request);
         return glm::vec2(xs_[request][lane], ys_[request][lane]);
     }
+    // Request `request`'s points for the whole run (x[lane], y[lane]), whether the run is
+    // vectorized() or not: the tracer takes every sample's camera point (request 0) this way.
+    struct Points {
+        const float* x;
+        const float* y;
+    };
+    Points points(uint32_t request) {
+        assert(request < kQmcRequests);
+        if (!(ready_ & (1u << request))) fill(request);
+        return Points{xs_[request], ys_[request]};
+    }
     PixelSeeds& pixelSeeds() const { return *pixel_; }
     // Whether the run is long enough for fill's vector loop (8 lanes): a shorter one (the first
     // passes of `pbrview trace`, the GUI's one-sample passes) leaves its samplers to compute
@@ -244,11 +255,14 @@ class PathSampler {
           sampleIndex_(sampleIndex) {}
     // Sample block.firstSample() + lane, whose 2D QMC points come from `block` (which must
     // outlive the sampler): the same numbers as PathSampler(block.pixelSeeds(), that index).
-    PathSampler(SampleBlock& block, int lane)
+    // It starts at request `firstRequest`: the caller has taken the ones before from
+    // block.points() (the tracer's camera points).
+    PathSampler(SampleBlock& block, int lane, uint32_t firstRequest = 0)
         : seeds_(&block.pixelSeeds()),
           block_(block.vectorized() ? &block : nullptr),
           lane_(lane),
           reversedIndex_(sobol::reverseBitsByTable(block.firstSample() + uint32_t(lane))),
+          request_(firstRequest),
           sampleIndex_(block.firstSample() + uint32_t(lane)) {}
     // The same sequence with a seed table of its own (tests and one-off callers).
     PathSampler(uint64_t pixelSeed, uint32_t sampleIndex)

@@ -1,10 +1,8 @@
 #include "trace/tracer.h"
 
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <cmath>
-#include <optional>
 #include <thread>
 
 #include "core/camera.h"
@@ -45,13 +43,12 @@ struct FilmContext {
 #define PBR_TRACE_KERNEL
 #endif
 
-// kPacket: camera rays per intersectPacket call (1: intersect() ray by ray, the sphere's way;
-// MeshGeometry::kCameraRaysPerPacket).
-template <int kPacket, class Geometry>
+template <class Geometry>
 PBR_TRACE_KERNEL void renderTile(const PathIntegrator<Geometry>& integrator,
                                  const FilmContext& film, int tileX, int tileY, int sampleBegin,
                                  int sampleEnd, glm::dvec3* rgb, double* lum, double* lumSq,
                                  double* coverage) {
+    constexpr int kRun = SampleBlock::kMaxSamples;
     const int x0 = tileX * kTileSize, y0 = tileY * kTileSize;
     const int x1 = std::min(x0 + kTileSize, film.width), y1 = std::min(y0 + kTileSize, film.height);
     for (int y = y0; y < y1; ++y) {
@@ -60,75 +57,78 @@ PBR_TRACE_KERNEL void renderTile(const PathIntegrator<Geometry>& integrator,
             glm::dvec3 sum(0.0);
             double sumLum = 0.0, sumSq = 0.0, covered = 0.0;
             PixelSeeds pixelSeeds(hashSeed(film.seed, index));
-            auto cameraRay = [&](PathSampler& sampler) {
-                // Box filter: a uniform position inside the pixel (centre at +0.5).
-                glm::vec2 jitter = sampler.next2D();
-                float px = float(x) + jitter.x;
-                float py = float(y) + jitter.y;
-                return Ray{film.camera.eye,
-                           primaryRayDirection(film.camera, px, py, film.width, film.height)};
-            };
-            auto accumulate = [&](const Ray& ray, bool found, const RayHit& hit,
-                                  PathSampler& sampler) {
-                glm::vec3 L;
-                if (found) {
-                    L = integrator.radiance(ray, hit, sampler);
-                    covered += 1.0;
-                } else {
-                    switch (film.background.kind) {
-                        case BackgroundKind::Color:
-                            L = film.background.color;
-                            break;
-                        case BackgroundKind::Transparent:
-                            L = glm::vec3(0.0f);
-                            break;
-                        default:
-                            L = integrator.environment.radiance(ray.direction);
-                            break;
-                    }
+            // Runs of up to kRun samples share their QMC points' arithmetic (SampleBlock), and
+            // their camera rays are made and cast together, in loops the compiler vectorizes
+            // (the sphere's) or as Embree packets (meshes'); then each sample's path, in sample
+            // order.
+            for (int runBegin = sampleBegin; runBegin < sampleEnd; runBegin += kRun) {
+                const int count = std::min(kRun, sampleEnd - runBegin);
+                SampleBlock run(pixelSeeds, uint32_t(runBegin), count);
+                // Box filter: a uniform position inside the pixel (centre at +0.5), the first
+                // point of each sample.
+                const SampleBlock::Points jitter = run.points(0);
+                // Directions by component, so that the loops vectorize.
+                float dx[kRun], dy[kRun], dz[kRun];
+                const CameraFrame camera = film.camera;
+                for (int i = 0; i < count; ++i) {
+                    const glm::vec3 d =
+                        primaryRayDirection(camera, float(x) + jitter.x[i], float(y) + jitter.y[i],
+                                            film.width, film.height);
+                    dx[i] = d.x;
+                    dy[i] = d.y;
+                    dz[i] = d.z;
                 }
-                // A NaN or infinity would poison the pixel for good; such a sample (a numerical
-                // accident, never seen in the tests) counts as black.
-                if (!std::isfinite(L.x + L.y + L.z)) L = glm::vec3(0.0f);
-                sum += glm::dvec3(L);
-                double l = double(shading::luminance(L));
-                sumLum += l;
-                sumSq += l * l;
-            };
-            // Runs of up to SampleBlock::kMaxSamples samples share their QMC points' arithmetic
-            // (SampleBlock); a multiple of kPacket, so packets never straddle two runs.
-            static_assert(SampleBlock::kMaxSamples % kPacket == 0);
-            for (int runBegin = sampleBegin; runBegin < sampleEnd;
-                 runBegin += SampleBlock::kMaxSamples) {
-                const int runEnd = std::min(runBegin + SampleBlock::kMaxSamples, sampleEnd);
-                SampleBlock run(pixelSeeds, uint32_t(runBegin), runEnd - runBegin);
-                if constexpr (kPacket == 1) {
-                    for (int s = runBegin; s < runEnd; ++s) {
-                        PathSampler sampler(run, s - runBegin);
-                        Ray ray = cameraRay(sampler);
-                        RayHit hit;
-                        bool found = integrator.geometry->intersect(
-                            ray, std::numeric_limits<float>::infinity(), hit);
-                        accumulate(ray, found, hit, sampler);
+                RayHit hits[kRun];
+                bool found[kRun];
+                integrator.geometry->intersectCameraRays(camera.eye, dx, dy, dz, count, hits,
+                                                         found);
+                // The environment background's equirect coordinates, for every sample (a
+                // vectorized loop costs less than the scalar mapping of the ones that miss).
+                const bool environmentBackground =
+                    film.background.kind != BackgroundKind::Color &&
+                    film.background.kind != BackgroundKind::Transparent;
+                float bu[kRun], bv[kRun];
+                const EnvironmentLight& environment = integrator.environment;
+                auto backgroundUv = [&](auto toMap) {
+                    for (int i = 0; i < count; ++i) {
+                        const glm::vec2 uv =
+                            shading::equirectUvFromDirection(toMap(glm::vec3(dx[i], dy[i], dz[i])));
+                        bu[i] = uv.x;
+                        bv[i] = uv.y;
                     }
-                } else {
-                    // The camera rays of up to kPacket samples at once (one packet), then their
-                    // paths one after the other, in sample order.
-                    for (int first = runBegin; first < runEnd; first += kPacket) {
-                        const int count = std::min(kPacket, runEnd - first);
-                        std::array<std::optional<PathSampler>, kPacket> samplers;
-                        std::array<Ray, kPacket> rays;
-                        std::array<RayHit, kPacket> hits;
-                        std::array<bool, kPacket> found;
-                        for (int i = 0; i < count; ++i)
-                            rays[size_t(i)] =
-                                cameraRay(samplers[size_t(i)].emplace(run, first + i - runBegin));
-                        integrator.geometry->intersectPacket(rays.data(), count, hits.data(),
-                                                             found.data());
-                        for (int i = 0; i < count; ++i)
-                            accumulate(rays[size_t(i)], found[size_t(i)], hits[size_t(i)],
-                                       *samplers[size_t(i)]);
+                };
+                // One loop per case (EnvironmentLight::toMap's test hoisted out of it).
+                if (environmentBackground && environment.rotated)
+                    backgroundUv([&](glm::vec3 w) { return environment.worldToMap * w; });
+                else if (environmentBackground)
+                    backgroundUv([](glm::vec3 w) { return w; });
+                for (int i = 0; i < count; ++i) {
+                    const Ray ray{camera.eye, glm::vec3(dx[i], dy[i], dz[i])};
+                    glm::vec3 L;
+                    if (found[i]) {
+                        PathSampler sampler(run, i, 1);
+                        L = integrator.radiance(ray, hits[i], sampler);
+                        covered += 1.0;
+                    } else {
+                        switch (film.background.kind) {
+                            case BackgroundKind::Color:
+                                L = film.background.color;
+                                break;
+                            case BackgroundKind::Transparent:
+                                L = glm::vec3(0.0f);
+                                break;
+                            default:
+                                L = environment.map->lookupUv(glm::vec2(bu[i], bv[i]));
+                                break;
+                        }
                     }
+                    // A NaN or infinity would poison the pixel for good; such a sample (a
+                    // numerical accident, never seen in the tests) counts as black.
+                    if (!std::isfinite(L.x + L.y + L.z)) L = glm::vec3(0.0f);
+                    sum += glm::dvec3(L);
+                    double l = double(shading::luminance(L));
+                    sumLum += l;
+                    sumSq += l * l;
                 }
             }
             rgb[index] += sum;
@@ -205,18 +205,12 @@ void ProgressiveTracer::renderRows(int sampleBegin, int sampleEnd) {
     auto worker = [&]() {
         for (int tile = next.fetch_add(1); tile < tileCount; tile = next.fetch_add(1)) {
             int tx = tile % tilesX, ty = tile / tilesX;
-            // Packets only for passes that fill one per pixel: a pass of one or a few samples
-            // (the GUI's, the first passes of `pbrview trace`) costs less ray by ray.
             if (geometry_->sphere)
-                renderTile<1>(sphere, film, tx, ty, sampleBegin, sampleEnd, rgb.data(), lum.data(),
-                              lumSq.data(), coverage.data());
-            else if (sampleEnd - sampleBegin >= MeshGeometry::kCameraRaysPerPacket)
-                renderTile<MeshGeometry::kCameraRaysPerPacket>(mesh, film, tx, ty, sampleBegin,
-                                                               sampleEnd, rgb.data(), lum.data(),
-                                                               lumSq.data(), coverage.data());
+                renderTile(sphere, film, tx, ty, sampleBegin, sampleEnd, rgb.data(), lum.data(),
+                           lumSq.data(), coverage.data());
             else
-                renderTile<1>(mesh, film, tx, ty, sampleBegin, sampleEnd, rgb.data(), lum.data(),
-                              lumSq.data(), coverage.data());
+                renderTile(mesh, film, tx, ty, sampleBegin, sampleEnd, rgb.data(), lum.data(),
+                           lumSq.data(), coverage.data());
         }
     };
     const int threads = std::min(resolveThreadCount(options_.threads), tileCount);
