@@ -191,14 +191,18 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
     rowGuide_.assign(size_t(height_), 0u);
     buildGuidedCdf(rowWeight.data(), height_, rowCdf_.data(), rowGuide_.data());
     if (!(total > 0.0)) return;  // a black map: sample() reports pdf 0, pdf() returns 0
-    // Each texel's probability, the product of its two intervals, as a density over its uv area.
+    // Each texel's probability, the product of its two intervals, as a density over its uv area,
+    // shared out over its cells by weight: cell c's density is densityPerWeight weight[c].
     const double texelsPerUv = double(texelCount);
+    const double cellsPerTexel = double(k * k);
     for (int y = 0; y < height_; ++y) {
         const double rowWidth = rowCdf_[size_t(y) + 1] - rowCdf_[size_t(y)];
         const double* cdf = &columnCdf_[size_t(y) * cdfStride];
-        for (int x = 0; x < width_; ++x)
-            texelCells_[size_t(y) * size_t(width_) + size_t(x)].pdfUv =
-                float(rowWidth * (cdf[x + 1] - cdf[x]) * texelsPerUv);
+        for (int x = 0; x < width_; ++x) {
+            TexelCells& record = texelCells_[size_t(y) * size_t(width_) + size_t(x)];
+            record.densityPerWeight = float(rowWidth * (cdf[x + 1] - cdf[x]) * texelsPerUv *
+                                            cellsPerTexel / double(record.rowEnd[k - 1]));
+        }
     }
 }
 

@@ -101,19 +101,19 @@ class EnvironmentMap {
     float pdfUv(glm::vec2 uv, float sinTheta) const;  // per unit solid angle, at equirect uv
 
     // Per texel, the second level of the density (the header's note), in one 32-byte record so
-    // that a density lookup reads one cache line: the texel's probability as a density over its
-    // uv area, and its cells' quantized weights (cell row i, column j at i * k + j).
+    // that a density lookup reads one cache line: its cells' quantized weights (cell row i,
+    // column j at i * k + j), and the density per unit uv that a unit of weight stands for.
     struct alignas(32) TexelCells {
-        float pdfUv;         // P(texel) W H
+        // P(texel) W H k^2 / rowEnd[k - 1], rounded once (constructor): the texel's density over
+        // its uv area shared out by weight, a product per lookup instead of a division.
+        float densityPerWeight;
         uint16_t rowEnd[4];  // prefix sums of the cell rows' weights; rowEnd[k - 1] = the total
         uint8_t weight[16];  // k x k used
     };
     static_assert(sizeof(TexelCells) == 32);
     // The density per unit uv of cell `cell` of a texel (the same arithmetic for sample and pdf).
-    float cellDensityUv(const TexelCells& cells, int cell) const {
-        const int cellsPerTexel = 1 << (2 * cellShift_);
-        return cells.pdfUv * (float(cellsPerTexel * int(cells.weight[cell])) /
-                              float(cells.rowEnd[(1 << cellShift_) - 1]));
+    static float cellDensityUv(const TexelCells& cells, int cell) {
+        return cells.densityPerWeight * float(cells.weight[cell]);
     }
 
     int width_;

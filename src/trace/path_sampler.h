@@ -261,7 +261,9 @@ class PathSampler {
         : seeds_(&block.pixelSeeds()),
           block_(block.vectorized() ? &block : nullptr),
           lane_(lane),
-          reversedIndex_(sobol::reverseBitsByTable(block.firstSample() + uint32_t(lane))),
+          // Only the requests the block does not serve need it (reversedIndex()).
+          reversedIndex_(block_ ? 0u
+                                : sobol::reverseBitsByTable(block.firstSample() + uint32_t(lane))),
           request_(firstRequest),
           sampleIndex_(block.firstSample() + uint32_t(lane)) {}
     // The same sequence with a seed table of its own (tests and one-off callers).
@@ -299,7 +301,7 @@ class PathSampler {
             return rng().nextFloat();
         }
         glm::uvec3 seeds = nextSeeds();
-        uint32_t index = sobol::reverseBitsByTable(sobol::laineKarras(reversedIndex_, seeds.x));
+        uint32_t index = sobol::reverseBitsByTable(sobol::laineKarras(reversedIndex(), seeds.x));
         return sobol::reversedToFloat(sobol::laineKarras(index, seeds.y));
     }
     // Independent numbers (Russian roulette and the deep bounces).
@@ -315,9 +317,14 @@ class PathSampler {
         // reverseBits(index) and dimension 1 reverseBits(dimension1Unreversed(index)), so their
         // Owen scrambles reverseBits(laineKarras(reverseBits(.))) lose two reversals each.
         const sobol::IndexAndDimension1 shuffled =
-            sobol::reversedWithDimension1(sobol::laineKarras(reversedIndex_, seeds.x));
+            sobol::reversedWithDimension1(sobol::laineKarras(reversedIndex(), seeds.x));
         return glm::uvec2(sobol::laineKarras(shuffled.index, seeds.y),
                           sobol::laineKarras(shuffled.dimension1, seeds.z));
+    }
+    // reverseBits(sampleIndex_), the Owen shuffle's input: computed up front unless a block
+    // serves the 2D requests (the 1D ones of transmissive materials then compute it each time).
+    uint32_t reversedIndex() const {
+        return block_ ? sobol::reverseBitsByTable(sampleIndex_) : reversedIndex_;
     }
     // Callers check request_ < kQmcRequests first.
     glm::uvec3 nextSeeds() { return seeds_->request(request_++); }
