@@ -2,10 +2,13 @@
 
 namespace pbr::trace {
 
-// Built twice, as the tracer's tile loop is (tracer.cpp): AVX2 computes 8 samples' points per
-// instruction where the baseline's SSE2 lacks a 32-bit vector multiply.
+// Built three times, the loader picking one by the CPU as for the tracer's tile loop
+// (tracer.cpp): AVX-512 computes 16 samples' points per instruction, AVX2 8, where the
+// baseline's SSE2 lacks a 32-bit vector multiply. Integer arithmetic: the same points from each.
+// The AVX-512 build halves this function's share of a sphere path's time against AVX2's (3.7%
+// -> 2.0%, `perf record` of `pbrview trace --size 128x128 --spp 1024 --threads 1`).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__)
-[[gnu::target_clones("arch=x86-64-v3", "default")]]
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]]
 #endif
 void SampleBlock::fill(uint32_t request) {
     const glm::uvec3 seeds = pixel_->request(request);

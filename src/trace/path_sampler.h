@@ -185,12 +185,12 @@ class PixelSeeds {
 
 // The 2D QMC points of a run of one pixel's consecutive samples, request by request: the first
 // sample of the run that asks for request r computes r's points for every sample of the run in
-// one loop, which the compiler vectorizes (8 samples per AVX2 instruction). The scalar chain of
-// hashes, bit reversals and table reads was 17% of a canonical sphere path's instructions; by
-// runs, 1298 -> 1226 instructions per path (callgrind, `bench trace --size 64 --spp 64 --threads
-// 1 --reference-spp 1 --max-spp 1`). The points are PathSampler::next2D's, bit for bit
-// (tests/trace/path_sampler_test.cpp). A run's samples that never reach request r (those that
-// miss the model) cost one vector lane each.
+// one loop, which the compiler vectorizes (16 or 8 samples per AVX-512 or AVX2 instruction). The
+// scalar chain of hashes, bit reversals and table reads was 17% of a canonical sphere path's
+// instructions; by runs, 1298 -> 1226 instructions per path (callgrind, `bench trace --size 64
+// --spp 64 --threads 1 --reference-spp 1 --max-spp 1`). The points are PathSampler::next2D's,
+// bit for bit (tests/trace/path_sampler_test.cpp). A run's samples that never reach request r
+// (those that miss the model) cost one vector lane each.
 class SampleBlock {
   public:
     static constexpr int kMaxSamples = 64;
