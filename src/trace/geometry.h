@@ -42,8 +42,6 @@ struct SurfaceFrame {
 // shaders/shared/sphere.glsl (hit and frame; tangent along increasing equirect azimuth, dP/dphi ~
 // (-P.z, 0, P.x)), which the rasterizer's sphere impostor evaluates too.
 struct SphereGeometry {
-    // The tracer traces its camera rays one by one: the analytic test is cheaper than gathering
-    // rays into packets.
     bool intersect(const Ray& ray, float tMax, RayHit& hit) const;
     // The closest hits of `count` rays from `origin` along (dx[i], dy[i], dz[i]) with tMax =
     // infinity (a pixel's camera rays): intersect() ray by ray, in a loop the compiler vectorizes.

@@ -231,8 +231,8 @@ class SampleBlock {
     uint32_t firstSample() const { return first_; }
 
   private:
-    // Out of line (path_sampler.cpp, built for x86-64-v3 and the baseline like the tile loop):
-    // one loop over the run's samples.
+    // Out of line (path_sampler.cpp, built for x86-64-v4, x86-64-v3 and the baseline): one loop
+    // over the run's samples.
     void fill(uint32_t request);
 
     PixelSeeds* pixel_;
