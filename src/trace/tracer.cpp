@@ -145,6 +145,7 @@ const char* tracerKernelIsa() {
 #ifdef PBR_TRACE_HAS_CLONES
     // The same test as the clones' resolver.
     __builtin_cpu_init();
+    if (__builtin_cpu_supports("x86-64-v4")) return "x86-64-v3 (QMC points: x86-64-v4)";
     return __builtin_cpu_supports("x86-64-v3") ? "x86-64-v3" : "baseline";
 #else
     return "baseline";

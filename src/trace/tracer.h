@@ -78,7 +78,8 @@ Image renderTrace(const Scene& scene, const TraceOptions& options);
 int resolveThreadCount(int threads);
 
 // Which build of the tile loop this CPU runs (tracer.cpp, PBR_TRACE_KERNEL): "x86-64-v3" or
-// "baseline", for benchmark reports.
+// "baseline", for benchmark reports; on an AVX-512 CPU also the QMC points' build
+// (SampleBlock::fill): "x86-64-v3 (QMC points: x86-64-v4)".
 const char* tracerKernelIsa();
 
 }  // namespace pbr::trace
