@@ -166,7 +166,7 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
             for (int i = 0; i < k; ++i) {
                 for (int j = 0; j < k; ++j) {
                     const int q = quantized(cellWeight(i, j));
-                    record.weight[i * k + j] = uint8_t(q);
+                    record.weight[cellSlot(i, j)] = uint8_t(q);
                     rowEnd += q;
                 }
                 record.rowEnd[i] = uint16_t(rowEnd);

@@ -111,9 +111,12 @@ class EnvironmentMap {
         uint8_t weight[16];  // k x k used
     };
     static_assert(sizeof(TexelCells) == 32);
-    // The density per unit uv of cell `cell` of a texel (the same arithmetic for sample and pdf).
-    static float cellDensityUv(const TexelCells& cells, int cell) {
-        return cells.densityPerWeight * float(cells.weight[cell]);
+    // The slot in TexelCells::weight of the texel's cell (row, column), each in [0, k).
+    int cellSlot(int row, int column) const { return (row << cellShift_) + column; }
+    // The density per unit uv of a texel's cell at `slot` (the same arithmetic for sample and
+    // pdf).
+    static float cellDensityUv(const TexelCells& cells, int slot) {
+        return cells.densityPerWeight * float(cells.weight[slot]);
     }
 
     int width_;
@@ -257,14 +260,14 @@ inline EnvironmentSample EnvironmentMap::sampleDirection(glm::vec2 u) const {
     uint16_t columnEnd[4] = {};
     int sum = 0;
     for (int j = 0; j < k; ++j) {
-        sum += cells.weight[cellRow.index * k + j];
+        sum += cells.weight[cellSlot(cellRow.index, j)];
         columnEnd[j] = uint16_t(sum);
     }
     const SmallInterval cellColumn = invertSmallCdf(columnEnd, k, column.offset);
     const size_t x = (tx << cellShift_) + size_t(cellColumn.index);
     const size_t y = (ty << cellShift_) + size_t(cellRow.index);
     const float uX = cellColumn.offset, uY = cellRow.offset;
-    const float pdfUv = cellDensityUv(cells, cellRow.index * k + cellColumn.index);
+    const float pdfUv = cellDensityUv(cells, cellSlot(cellRow.index, cellColumn.index));
     glm::vec2 uv((float(x) + uX) / float(cellsX_), (float(y) + uY) / float(cellsY_));
     float jacobian;
     if (angleTables_) {
@@ -302,7 +305,7 @@ inline float EnvironmentMap::pdfUv(glm::vec2 uv, float sinTheta) const {
     const int mask = (1 << cellShift_) - 1;
     const TexelCells& cells =
         texelCells_[size_t(y >> cellShift_) * size_t(width_) + size_t(x >> cellShift_)];
-    return cellDensityUv(cells, ((y & mask) << cellShift_) + (x & mask)) / jacobian;
+    return cellDensityUv(cells, cellSlot(y & mask, x & mask)) / jacobian;
 }
 
 // sin(theta) of a unit direction is sqrt(x^2 + z^2): no sin(v pi) after the uv mapping.

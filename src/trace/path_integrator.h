@@ -176,7 +176,6 @@ struct PathIntegrator {
                 u = glm::vec3(uLobe, uDirection.x, uDirection.y);
             }
             shading::BsdfSample bs = shading::sampleBsdfVertex(bsdf, vertex, u);
-
             if (!(bs.pdf > 0.0f)) break;
             glm::vec3 throughput = bs.f * (std::abs(bs.wi.z) / bs.pdf);
             if (!(throughput.x > 0.0f || throughput.y > 0.0f || throughput.z > 0.0f)) break;

@@ -205,12 +205,6 @@ class SampleBlock {
     SampleBlock(const SampleBlock&) = delete;
     SampleBlock& operator=(const SampleBlock&) = delete;
 
-    // Request `request`'s point (request < kQmcRequests) for sample first + lane.
-    glm::vec2 point(uint32_t request, int lane) {
-        assert(request < kQmcRequests && lane >= 0 && lane < count_);
-        if (!(ready_ & (1u << request))) fill(request);
-        return glm::vec2(xs_[request][lane], ys_[request][lane]);
-    }
     // Request `request`'s points for the whole run (x[lane], y[lane]), whether the run is
     // vectorized() or not: the tracer takes every sample's camera point (request 0) this way.
     struct Points {
@@ -222,12 +216,18 @@ class SampleBlock {
         if (!(ready_ & (1u << request))) fill(request);
         return Points{xs_[request], ys_[request]};
     }
+    // Request `request`'s point for sample first + lane.
+    glm::vec2 point(uint32_t request, int lane) {
+        assert(lane >= 0 && lane < count_);
+        const Points p = points(request);
+        return glm::vec2(p.x[lane], p.y[lane]);
+    }
     PixelSeeds& pixelSeeds() const { return *pixel_; }
     // Whether the run is long enough for fill's vector loop (8 lanes): a shorter one (the first
     // passes of `pbrview trace`, the GUI's one-sample passes) leaves its samplers to compute
     // their own points, only for the requests each one reaches.
-    bool vectorized() const { return count_ >= kMinVectorSamples; }
     static constexpr int kMinVectorSamples = 8;
+    bool vectorized() const { return count_ >= kMinVectorSamples; }
     uint32_t firstSample() const { return first_; }
 
   private:

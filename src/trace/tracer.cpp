@@ -51,6 +51,10 @@ PBR_TRACE_KERNEL void renderTile(const PathIntegrator<Geometry>& integrator,
     constexpr int kRun = SampleBlock::kMaxSamples;
     const int x0 = tileX * kTileSize, y0 = tileY * kTileSize;
     const int x1 = std::min(x0 + kTileSize, film.width), y1 = std::min(y0 + kTileSize, film.height);
+    const CameraFrame camera = film.camera;
+    const EnvironmentLight& environment = integrator.environment;
+    const bool environmentBackground = film.background.kind != BackgroundKind::Color &&
+                                       film.background.kind != BackgroundKind::Transparent;
     for (int y = y0; y < y1; ++y) {
         for (int x = x0; x < x1; ++x) {
             const size_t index = size_t(y) * size_t(film.width) + size_t(x);
@@ -69,7 +73,6 @@ PBR_TRACE_KERNEL void renderTile(const PathIntegrator<Geometry>& integrator,
                 const SampleBlock::Points jitter = run.points(0);
                 // Directions by component, so that the loops vectorize.
                 float dx[kRun], dy[kRun], dz[kRun];
-                const CameraFrame camera = film.camera;
                 for (int i = 0; i < count; ++i) {
                     const glm::vec3 d =
                         primaryRayDirection(camera, float(x) + jitter.x[i], float(y) + jitter.y[i],
@@ -84,11 +87,7 @@ PBR_TRACE_KERNEL void renderTile(const PathIntegrator<Geometry>& integrator,
                                                          found);
                 // The environment background's equirect coordinates, for every sample (a
                 // vectorized loop costs less than the scalar mapping of the ones that miss).
-                const bool environmentBackground =
-                    film.background.kind != BackgroundKind::Color &&
-                    film.background.kind != BackgroundKind::Transparent;
                 float bu[kRun], bv[kRun];
-                const EnvironmentLight& environment = integrator.environment;
                 auto backgroundUv = [&](auto toMap) {
                     for (int i = 0; i < count; ++i) {
                         const glm::vec2 uv =

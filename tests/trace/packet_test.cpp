@@ -1,7 +1,8 @@
 // MeshGeometry::intersectPacket against intersect() ray by ray on the shader ball. The tracer
-// traces a pass's camera rays as packets only when it has at least one packet per pixel
-// (tracer.cpp), so a render is deterministic across spp and thread counts only if the two give
-// the same hits bit for bit: hit or miss, t, primitive and barycentrics.
+// casts a run's camera rays (up to 64 of a pixel's samples) as packets only when the run holds
+// at least one packet (MeshGeometry::intersectCameraRays), so a render is deterministic across
+// spp and thread counts only if the two give the same hits bit for bit: hit or miss, t,
+// primitive and barycentrics.
 #include <bit>
 #include <cmath>
 #include <cstdint>
