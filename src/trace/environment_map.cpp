@@ -171,6 +171,7 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
                 }
                 record.rowEnd[i] = uint16_t(rowEnd);
             }
+            for (int i = k; i < 4; ++i) record.rowEnd[i] = uint16_t(rowEnd);
         }
     }
     // The texel-level CDFs of the inversion (header): each texel row's conditional CDF over its
@@ -201,7 +202,7 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
         for (int x = 0; x < width_; ++x) {
             TexelCells& record = texelCells_[size_t(y) * size_t(width_) + size_t(x)];
             record.densityPerWeight = float(rowWidth * (cdf[x + 1] - cdf[x]) * texelsPerUv *
-                                            cellsPerTexel / double(record.rowEnd[k - 1]));
+                                            cellsPerTexel / double(record.rowEnd[3]));
         }
     }
 }

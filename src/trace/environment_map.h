@@ -104,10 +104,12 @@ class EnvironmentMap {
     // that a density lookup reads one cache line: its cells' quantized weights (cell row i,
     // column j at i * k + j), and the density per unit uv that a unit of weight stands for.
     struct alignas(32) TexelCells {
-        // P(texel) W H k^2 / rowEnd[k - 1], rounded once (constructor): the texel's density over
+        // P(texel) W H k^2 / rowEnd[3], rounded once (constructor): the texel's density over
         // its uv area shared out by weight, a product per lookup instead of a division.
         float densityPerWeight;
-        uint16_t rowEnd[4];  // prefix sums of the cell rows' weights; rowEnd[k - 1] = the total
+        // Prefix sums of the cell rows' weights, padded with the total past row k - 1 (so that
+        // invertSmallCdf always reads four; rowEnd[3] = the total whatever k is).
+        uint16_t rowEnd[4];
         uint8_t weight[16];  // k x k used
     };
     static_assert(sizeof(TexelCells) == 32);
@@ -227,22 +229,25 @@ inline CdfInterval invertGuidedCdf(const double* cdf, const uint16_t* guide, int
     return CdfInterval{i, offset, width};
 }
 
-// The interval of n <= 4 integer weights (prefix sums end[0..n), end[n - 1] = total > 0) that
-// u in [0, 1) falls in, and u's offset in it: the first level's inversion, in small. Intervals of
-// weight 0 are never returned (their end equals the one before). Branch-free: the count of ends
-// at or below u total.
+// The interval of at most 4 integer weights (prefix sums end[0..4), padded with the total past
+// the last weight, so end[3] = total > 0) that u in [0, 1) falls in, and u's offset in it: the
+// first level's inversion, in small. Intervals of weight 0 are never returned (their end equals
+// the one before), nor the padding's (u total stays below the total). Branch-free, and always
+// four entries, so that the compiler unrolls it: the count of ends at or below u total (a loop
+// over the weights a texel has cost 30 instructions per call, callgrind).
 struct SmallInterval {
     int index;
     float offset;
 };
-inline SmallInterval invertSmallCdf(const uint16_t* end, int n, float u) {
-    const float total = float(end[n - 1]);
+inline SmallInterval invertSmallCdf(const uint16_t* end, float u) {
+    const float total = float(end[3]);
     // u total may round up to total (u < 1): keep it below, where the last weight > 0 ends.
     const float target = std::min(u * total, total * kOneMinusEpsilon);
-    int index = 0;
-    for (int i = 0; i + 1 < n; ++i) index += float(end[i]) <= target ? 1 : 0;
-    const float start = index > 0 ? float(end[index - 1]) : 0.0f;
-    const float offset = (target - start) / (float(end[index]) - start);
+    const float e0 = float(end[0]), e1 = float(end[1]), e2 = float(end[2]);
+    const int index = (e0 <= target ? 1 : 0) + (e1 <= target ? 1 : 0) + (e2 <= target ? 1 : 0);
+    const float start = index == 0 ? 0.0f : index == 1 ? e0 : index == 2 ? e1 : e2;
+    const float stop = index == 0 ? e0 : index == 1 ? e1 : index == 2 ? e2 : total;
+    const float offset = (target - start) / (stop - start);
     return SmallInterval{index, std::min(offset, kOneMinusEpsilon)};
 }
 
@@ -256,14 +261,16 @@ inline EnvironmentSample EnvironmentMap::sampleDirection(glm::vec2 u) const {
     const TexelCells& cells = texelCells_[ty * size_t(width_) + tx];
     // The cell row from y's offset, then the cell in that row from x's.
     const int k = 1 << cellShift_;
-    const SmallInterval cellRow = invertSmallCdf(cells.rowEnd, k, row.offset);
-    uint16_t columnEnd[4] = {};
+    const SmallInterval cellRow = invertSmallCdf(cells.rowEnd, row.offset);
+    // The cell row's prefix sums, padded with its total as rowEnd is (the slots past column
+    // k - 1 hold other rows' weights: they are not added).
+    uint16_t columnEnd[4];
     int sum = 0;
-    for (int j = 0; j < k; ++j) {
-        sum += cells.weight[cellSlot(cellRow.index, j)];
+    for (int j = 0; j < 4; ++j) {
+        sum += j < k ? cells.weight[cellSlot(cellRow.index, j)] : 0;
         columnEnd[j] = uint16_t(sum);
     }
-    const SmallInterval cellColumn = invertSmallCdf(columnEnd, k, column.offset);
+    const SmallInterval cellColumn = invertSmallCdf(columnEnd, column.offset);
     const size_t x = (tx << cellShift_) + size_t(cellColumn.index);
     const size_t y = (ty << cellShift_) + size_t(cellRow.index);
     const float uX = cellColumn.offset, uY = cellRow.offset;

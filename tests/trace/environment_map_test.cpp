@@ -142,8 +142,10 @@ TEST(EnvironmentMap, CdfInversionIsMonotoneAndSkipsBlackTexels) {
 // columns, a dim band), where the cells of one texel differ most. Cells of density 0 are never
 // drawn; every cell expected 20 or more times is within 5 standard deviations of its count
 // (measured: 1640 such cells, worst 3.26, about the largest of that many normal deviates).
-TEST(EnvironmentMap, CellsAreDrawnAsOftenAsTheirDensity) {
-    const int w = 16, h = 8;
+// The same on maps wide enough for 2 x 2 and 1 x 1 cells per texel, whose records pad their
+// prefix sums past the k used (measured: 26325 checked cells, worst 3.99; 8190, worst 3.52).
+void expectCellsDrawnAsOftenAsTheirDensity(int w, int h, int cellsPerTexel, int minChecked) {
+    SCOPED_TRACE(testing::Message() << w << " x " << h << " texels");
     Image img(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
@@ -155,7 +157,8 @@ TEST(EnvironmentMap, CellsAreDrawnAsOftenAsTheirDensity) {
         }
     trace::EnvironmentMap map(img);
     const int cx = map.cellsX(), cy = map.cellsY();
-    ASSERT_EQ(cx, 4 * w);  // 4 x 4 cells per texel on maps up to 512 texels wide
+    // 4 x 4 cells per texel on maps up to 512 texels wide, 2 x 2 up to 1024, then 1 x 1.
+    ASSERT_EQ(cx, cellsPerTexel * w);
     std::vector<int> counts(size_t(cx) * size_t(cy), 0);
     Pcg32 rng(11);
     const int n = 2000000;
@@ -188,9 +191,15 @@ TEST(EnvironmentMap, CellsAreDrawnAsOftenAsTheirDensity) {
             worst = std::max(worst, std::abs(double(count) - expected) / std::sqrt(expected));
         }
     EXPECT_EQ(zeroDensityDraws, 0);
-    EXPECT_GT(checked, 1000);
+    EXPECT_GT(checked, minChecked);
     EXPECT_LT(worst, 5.0);
-    std::printf("cells checked %d, worst %.2f sigma\n", checked, worst);
+    std::printf("%d x %d texels: cells checked %d, worst %.2f sigma\n", w, h, checked, worst);
+}
+
+TEST(EnvironmentMap, CellsAreDrawnAsOftenAsTheirDensity) {
+    expectCellsDrawnAsOftenAsTheirDensity(16, 8, 4, 1000);
+    expectCellsDrawnAsOftenAsTheirDensity(1024, 8, 2, 10000);
+    expectCellsDrawnAsOftenAsTheirDensity(2048, 4, 1, 4000);
 }
 
 TEST(EnvironmentMap, BlackMapHasNoSamples) {
