@@ -16,6 +16,30 @@ FN float pow5(float x) {
 FN float safeSqrt(float x) { return sqrt(max(x, 0.0f)); }
 FN float maxComponent(vec3 v) { return max(v.x, max(v.y, v.z)); }
 
+// (cos 2 pi u, sin 2 pi u): the azimuth of every warp's sample (warp.glsl). 2 pi u = q pi / 2 +
+// r pi / 2 with q the nearest quarter turn and |r| <= 1/2; the Taylor polynomials of sin and cos
+// (r pi / 2), to degree 9 and 10, then the quarter turn by swapping and negating. Max error over
+// u in [0, 1): 9e-8 in each component, where cos / sin of the rounded float 2 pi u were 4e-7 off
+// (2^24 points against double). Branch-free, and ~25 instructions where libm's sincosf call took
+// ~78 on the path tracer's hot path (callgrind).
+FN vec2 cosSinTwoPi(float u) {
+    float q = floor(4.0f * u + 0.5f);
+    float r = 4.0f * u - q;
+    float r2 = r * r;
+    float s = r * (1.57079633f +
+                   r2 * (-0.645964098f +
+                         r2 * (0.0796926262f + r2 * (-0.00468175414f + r2 * 0.000160441185f))));
+    float c = 1.0f +
+              r2 * (-1.23370055f +
+                    r2 * (0.253669508f +
+                          r2 * (-0.0208634808f + r2 * (0.000919260275f + r2 * -2.52020424e-05f))));
+    int quadrant = int(q) & 3;
+    bool odd = (quadrant & 1) != 0;
+    float x = odd ? s : c;
+    float y = odd ? c : s;
+    return vec2(quadrant == 1 || quadrant == 2 ? -x : x, quadrant >= 2 ? -y : y);
+}
+
 // Rec. 709 / sRGB primaries luminance (ITU-R BT.709, linear light).
 FN float luminance(vec3 linearRgb) { return dot(linearRgb, vec3(0.2126f, 0.7152f, 0.0722f)); }
 

@@ -18,8 +18,8 @@ FN vec2 hammersley(uint i, uint n) {
 // Cosine-weighted hemisphere (Malley's method on a polar disk warp): pdf = cos(theta) / pi.
 FN vec3 sampleCosineHemisphere(vec2 u) {
     float r = sqrt(u.x);
-    float phi = TWO_PI * u.y;
-    return vec3(r * cos(phi), r * sin(phi), safeSqrt(1.0f - u.x));
+    vec2 azimuth = cosSinTwoPi(u.y);
+    return vec3(r * azimuth.x, r * azimuth.y, safeSqrt(1.0f - u.x));
 }
 
 FN float pdfCosineHemisphere(vec3 w) { return max(w.z, 0.0f) * INV_PI; }
@@ -30,9 +30,9 @@ FN float pdfCosineHemisphere(vec3 w) { return max(w.z, 0.0f) * INV_PI; }
 FN vec3 sampleGgxNdf(vec2 u, float alphaX, float alphaY) {
     // 1 - u never reaches 0 for u in [0,1); the floor guards u supplied as exactly 1.
     float slopeRadius = sqrt(u.x / max(1.0f - u.x, 1e-7f));
-    float phi = TWO_PI * u.y;
+    vec2 azimuth = cosSinTwoPi(u.y);
     return normalize(
-        vec3(alphaX * slopeRadius * cos(phi), alphaY * slopeRadius * sin(phi), 1.0f));
+        vec3(alphaX * slopeRadius * azimuth.x, alphaY * slopeRadius * azimuth.y, 1.0f));
 }
 
 // Density of the microfacet normal m under sampleGgxNdf.
@@ -67,9 +67,9 @@ FN vec3 ggxVndfNormalFromDisk(GgxVndfFrame f, float p1, float p2, float alphaX, 
 // Requires wo.z > 0; draws m with density D_wo(m) = G1(wo) max(0, wo.m) D(m) / wo.z.
 FN vec3 sampleGgxVndf(vec3 wo, vec2 u, float alphaX, float alphaY) {
     float r = sqrt(u.x);
-    float phi = TWO_PI * u.y;
-    return ggxVndfNormalFromDisk(makeGgxVndfFrame(wo, alphaX, alphaY), r * cos(phi), r * sin(phi),
-                                 alphaX, alphaY);
+    vec2 azimuth = cosSinTwoPi(u.y);
+    return ggxVndfNormalFromDisk(makeGgxVndfFrame(wo, alphaX, alphaY), r * azimuth.x,
+                                 r * azimuth.y, alphaX, alphaY);
 }
 
 // Density of m (upper hemisphere) under sampleGgxVndf for wo on either side of the surface:
@@ -95,8 +95,8 @@ FN vec3 sampleGtr1(vec2 u, float alpha) {
     float cos2Theta = alpha >= 1.0f ? 1.0f - u.x : (1.0f - pow(a2, 1.0f - u.x)) / (1.0f - a2);
     float cosTheta = safeSqrt(cos2Theta);
     float sinTheta = safeSqrt(1.0f - cos2Theta);
-    float phi = TWO_PI * u.y;
-    return vec3(sinTheta * cos(phi), sinTheta * sin(phi), cosTheta);
+    vec2 azimuth = cosSinTwoPi(u.y);
+    return vec3(sinTheta * azimuth.x, sinTheta * azimuth.y, cosTheta);
 }
 
 FN float pdfGtr1Normal(vec3 m, float alpha) { return D_GTR1(m.z, alpha) * max(m.z, 0.0f); }

@@ -1,6 +1,7 @@
 // Sampling: every sampler's histogram against its pdf (chi-square, pbrt-v4 / Mitsuba style:
 // 80 x 160 cells over the sphere, 1e6 samples, significance 0.01 Sidak-corrected over all the
 // tests, cells with expected count < 5 merged), and the pdfs' normalisation.
+#include <algorithm>
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -219,6 +220,32 @@ TEST(Sampling, HalfVectorDensitiesIntegrateToOne) {
     double cosine =
         integrateSphere([](glm::vec3 w) { return double(pdfCosineHemisphere(w)); }, 512, false);
     EXPECT_NEAR(cosine, 1.0, 1e-3);
+}
+
+// The warps' azimuth (cosSinTwoPi, math.glsl) against cos / sin of 2 pi u in double, on every
+// u = i / 2^22 of [0, 1]: measured 9.0e-8 in each component (the float libm form, cos of the
+// rounded 2 pi u, was 4.1e-7 off). Bound 1.5e-7, under 3 ulp of 0.7. The quarter turns land
+// exactly on the axes.
+TEST(Sampling, AzimuthMatchesDoubleCosSin) {
+    double worst = 0.0;
+    for (int i = 0; i <= (1 << 22); ++i) {
+        float u = float(i) / float(1 << 22);
+        glm::vec2 cs = cosSinTwoPi(u);
+        double phi = 2.0 * 3.14159265358979323846 * double(u);
+        worst = std::max({worst, std::abs(double(cs.x) - std::cos(phi)),
+                          std::abs(double(cs.y) - std::sin(phi))});
+    }
+    std::printf("cosSinTwoPi: max error %.3g\n", worst);
+    EXPECT_LT(worst, 1.5e-7);
+    const float quarters[][3] = {{0.0f, 1.0f, 0.0f},
+                                 {0.25f, 0.0f, 1.0f},
+                                 {0.5f, -1.0f, 0.0f},
+                                 {0.75f, 0.0f, -1.0f},
+                                 {1.0f, 1.0f, 0.0f}};
+    for (const auto& q : quarters) {
+        EXPECT_EQ(cosSinTwoPi(q[0]).x, q[1]) << "u = " << q[0];
+        EXPECT_EQ(cosSinTwoPi(q[0]).y, q[2]) << "u = " << q[0];
+    }
 }
 
 }  // namespace
