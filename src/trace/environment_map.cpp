@@ -191,7 +191,9 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
     rowCdf_.assign(size_t(height_) + 1, 0.0);
     rowGuide_.assign(size_t(height_), 0u);
     buildGuidedCdf(rowWeight.data(), height_, rowCdf_.data(), rowGuide_.data());
-    if (!(total > 0.0)) return;  // a black map: sample() reports pdf 0, pdf() returns 0
+    texelDensityUv_.assign(texelCount, 0.0f);
+    // A black map: sample() reports pdf 0, pdf() and misDensityUv() return 0.
+    if (!(total > 0.0)) return;
     // Each texel's probability, the product of its two intervals, as a density over its uv area,
     // shared out over its cells by weight: cell c's density is densityPerWeight weight[c].
     const double texelsPerUv = double(texelCount);
@@ -201,8 +203,10 @@ EnvironmentMap::EnvironmentMap(const Image& equirect)
         const double* cdf = &columnCdf_[size_t(y) * cdfStride];
         for (int x = 0; x < width_; ++x) {
             TexelCells& record = texelCells_[size_t(y) * size_t(width_) + size_t(x)];
-            record.densityPerWeight = float(rowWidth * (cdf[x + 1] - cdf[x]) * texelsPerUv *
-                                            cellsPerTexel / double(record.rowEnd[3]));
+            const double texelDensityUv = rowWidth * (cdf[x + 1] - cdf[x]) * texelsPerUv;
+            texelDensityUv_[size_t(y) * size_t(width_) + size_t(x)] = float(texelDensityUv);
+            record.densityPerWeight =
+                float(texelDensityUv * cellsPerTexel / double(record.rowEnd[3]));
         }
     }
 }

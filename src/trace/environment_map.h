@@ -41,6 +41,19 @@
 // cell's pdf_uv is the cell count times its probability: the product of its texel's two CDF
 // intervals and its own quantized weight over the texel's total.
 //
+// MIS weights (misDensityUv) use the texel-level density, P(texel) over the texel's solid angle,
+// from a 0.5 MB table, not the cell density: a BSDF-sampled escape then reads the radiance texels
+// and that table (2.1 MB for a 512 x 256 map) instead of also the 4 MB of cell records, which
+// with the texels outgrew the ~4 MB of last-level cache the development machine gives a process
+// (a pointer chase there: 26 ns per load over 4 MB, 143 ns over 5 MB). The weights stay valid:
+// the light sample's estimate still divides by the exact density, and weights need only sum to 1
+// wherever the integrand is nonzero (Veach 1997, ch. 9), which they do since both strategies'
+// weights use the same function of the direction. That density is 0 only on texels of
+// probability 0, where pdf() is 0 too; where pdf() is 0 inside a drawn texel (a cell of weight 0)
+// the radiance is 0 over the whole cell (its weight is the cell's mean luminance), so the escape
+// adds nothing there whatever its weight. Noise at equal spp rose by 1.2% on the canonical sphere
+// and 0.4% on the shader ball; paths per second rose 8-14% and 2-5% (README, Benchmarks).
+//
 // Directions map to uv with the rasterizer's equirectUvFromDirection (equirect.glsl).
 //
 // All directions here are in the map's own frame; the integrator applies the scene's rotation
@@ -96,6 +109,12 @@ class EnvironmentMap {
     float pdf(glm::vec3 direction) const;
     // lookup() and pdf() of one direction at once (one equirect mapping).
     EnvironmentLookup lookupWithPdf(glm::vec3 direction) const;
+    // The light strategy's density as MIS weights it (the header's note): per unit solid angle,
+    // at equirect uv with sin(theta) of its direction. 0 exactly where pdf() is 0 for a whole
+    // texel; the same as pdf() averaged over each texel.
+    float misDensityUv(glm::vec2 uv, float sinTheta) const;
+    // lookup() and misDensityUv() of one direction at once.
+    EnvironmentLookup lookupWithMisDensity(glm::vec3 direction) const;
 
   private:
     float pdfUv(glm::vec2 uv, float sinTheta) const;  // per unit solid angle, at equirect uv
@@ -128,6 +147,7 @@ class EnvironmentMap {
     int cellsY_;
     std::vector<glm::vec3> texels_;       // (W + 1) x (H + 1), padded for lookupUv (constructor)
     std::vector<TexelCells> texelCells_;  // W x H
+    std::vector<float> texelDensityUv_;   // W x H: P(texel) W H, misDensityUv's per unit uv
     // The texel-level inversion's tables (the header's note): the marginal CDF over texel rows
     // (H + 1 values, 0 to 1) and its guide (H entries), each row's conditional CDF (W + 1 values
     // per row) and guide (W entries per row).
@@ -319,6 +339,20 @@ inline float EnvironmentMap::pdfUv(glm::vec2 uv, float sinTheta) const {
 inline float EnvironmentMap::pdf(glm::vec3 direction) const {
     return pdfUv(shading::equirectUvFromDirection(direction),
                  std::sqrt(direction.x * direction.x + direction.z * direction.z));
+}
+
+inline float EnvironmentMap::misDensityUv(glm::vec2 uv, float sinTheta) const {
+    int x = glm::clamp(int(uv.x * float(width_)), 0, width_ - 1);
+    int y = glm::clamp(int(uv.y * float(height_)), 0, height_ - 1);
+    float jacobian = shading::equirectSolidAngleDensityFromSin(sinTheta);
+    if (!(jacobian > 0.0f)) return 0.0f;
+    return texelDensityUv_[size_t(y) * size_t(width_) + size_t(x)] / jacobian;
+}
+
+inline EnvironmentLookup EnvironmentMap::lookupWithMisDensity(glm::vec3 direction) const {
+    glm::vec2 uv = shading::equirectUvFromDirection(direction);
+    float sinTheta = std::sqrt(direction.x * direction.x + direction.z * direction.z);
+    return EnvironmentLookup{lookupUv(uv), misDensityUv(uv, sinTheta)};
 }
 
 inline EnvironmentLookup EnvironmentMap::lookupWithPdf(glm::vec3 direction) const {

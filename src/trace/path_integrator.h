@@ -7,6 +7,9 @@
 // materials (transmission weight 0) flip the frame so that wo is on the upper side (two-sided
 // surfaces, as the rasterizer shades them). Transmissive ones keep the outward normal: wo.z < 0
 // means the path is inside the object.
+//
+// The MIS weights take the environment's texel-level density (EnvironmentMap::misDensityUv), the
+// estimates the exact one (environment_map.h says why that is valid and cheaper).
 #pragma once
 
 #include <cmath>
@@ -49,9 +52,15 @@ struct EnvironmentLight {
     glm::vec3 toMap(glm::vec3 world) const { return rotated ? worldToMap * world : world; }
     glm::vec3 toWorld(glm::vec3 local) const { return rotated ? mapToWorld * local : local; }
     glm::vec3 radiance(glm::vec3 world) const { return map->lookup(toMap(world)); }
-    // Radiance and density of one direction, sharing its equirect coordinates.
-    EnvironmentLookup radianceAndPdf(glm::vec3 world) const {
-        return map->lookupWithPdf(toMap(world));
+    // Radiance and MIS density (EnvironmentMap::misDensityUv) of one direction, sharing its
+    // equirect coordinates.
+    EnvironmentLookup radianceAndMisDensity(glm::vec3 world) const {
+        return map->lookupWithMisDensity(toMap(world));
+    }
+    // The MIS density of a light sample (map frame, as sampleDirection returns it).
+    float misDensity(const EnvironmentSample& s) const {
+        return map->misDensityUv(
+            s.uv, std::sqrt(s.direction.x * s.direction.x + s.direction.z * s.direction.z));
     }
 };
 
@@ -154,7 +163,7 @@ struct PathIntegrator {
                         if (!geometry->occluded(spawn(surface, wiWorld), kInfinity)) {
                             float weight = 1.0f;
                             if (strategy == Strategy::Mis)
-                                weight = powerHeuristic(ls.pdf, value.pdf);
+                                weight = powerHeuristic(environment.misDensity(ls), value.pdf);
                             // The radiance only now: most samples ended above (below the
                             // horizon or shadowed), and lookupUv is the same either way.
                             L += beta * f * (std::abs(wi.z) * weight / ls.pdf) *
@@ -190,7 +199,7 @@ struct PathIntegrator {
 
             if (!geometry->intersect(ray, kInfinity, hit)) {
                 if (strategy == Strategy::Mis) {
-                    EnvironmentLookup le = environment.radianceAndPdf(ray.direction);
+                    EnvironmentLookup le = environment.radianceAndMisDensity(ray.direction);
                     L += beta * le.radiance * powerHeuristic(bsdfPdf, le.pdf);
                 } else if (strategy == Strategy::BsdfOnly) {
                     L += beta * environment.radiance(ray.direction);

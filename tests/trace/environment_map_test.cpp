@@ -202,6 +202,56 @@ TEST(EnvironmentMap, CellsAreDrawnAsOftenAsTheirDensity) {
     expectCellsDrawnAsOftenAsTheirDensity(2048, 4, 1, 4000);
 }
 
+// The MIS density (misDensityUv) is the texel average of the exact density: at each texel
+// centre, times the solid angle per uv there, it equals the mean over the texel's cells of pdf()
+// at the cell centres times theirs (1e-5 relative: measured 1.4e-7, float rounding of the two
+// products), and it is 0 exactly on the texels every cell of which has density 0 (the inner two
+// of four black columns: the outer two take light from their neighbours through the bilinear
+// filter), on a map with sharp edges like the cell test's.
+TEST(EnvironmentMap, MisDensityIsTheTexelAverageOfTheDensity) {
+    const int w = 16, h = 8;
+    Image img(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            float value = 0.1f + 0.05f * float((x * 3 + y * 5) % 4);
+            if (x >= 6 && x <= 7 && y == 3) value = 40.0f;
+            if (x >= 10 && x <= 13) value = 0.0f;
+            img.at(x, y) = glm::vec4(value, value, value, 1.0f);
+        }
+    trace::EnvironmentMap map(img);
+    const int k = map.cellsX() / w;
+    auto densityUv = [](float pdf, glm::vec3 d) {
+        return double(pdf) * 2.0 * double(shading::PI) * double(shading::PI) *
+               std::sqrt(double(d.x) * d.x + double(d.z) * d.z);
+    };
+    double worst = 0.0;
+    int zeroTexels = 0;
+    for (int ty = 0; ty < h; ++ty)
+        for (int tx = 0; tx < w; ++tx) {
+            double mean = 0.0;
+            for (int i = 0; i < k; ++i)
+                for (int j = 0; j < k; ++j) {
+                    glm::vec2 uv((float(tx * k + j) + 0.5f) / float(map.cellsX()),
+                                 (float(ty * k + i) + 0.5f) / float(map.cellsY()));
+                    glm::vec3 d = shading::equirectDirectionFromUv(uv);
+                    mean += densityUv(map.pdf(d), d) / double(k * k);
+                }
+            glm::vec2 centre((float(tx) + 0.5f) / float(w), (float(ty) + 0.5f) / float(h));
+            glm::vec3 d = shading::equirectDirectionFromUv(centre);
+            double mis = densityUv(map.misDensityUv(centre, std::sqrt(d.x * d.x + d.z * d.z)), d);
+            if (mean == 0.0) {
+                EXPECT_EQ(mis, 0.0) << "texel " << tx << ", " << ty;
+                ++zeroTexels;
+                continue;
+            }
+            EXPECT_GT(mis, 0.0) << "texel " << tx << ", " << ty;
+            worst = std::max(worst, std::abs(mis - mean) / mean);
+        }
+    EXPECT_EQ(zeroTexels, 2 * h);  // columns 11 and 12
+    EXPECT_LT(worst, 1e-5);
+    std::printf("misDensityUv against the texel mean: worst %.2g relative\n", worst);
+}
+
 TEST(EnvironmentMap, BlackMapHasNoSamples) {
     trace::EnvironmentMap map(constantEnvironment(0.0f));
     trace::EnvironmentSample s = map.sample(glm::vec2(0.5f, 0.5f));

@@ -33,11 +33,12 @@ Estimate estimate(const TraceResult& r) {
     return e;
 }
 
-Estimate render(const Material& m, trace::Strategy strategy, int spp) {
+Estimate render(const Material& m, trace::Strategy strategy, int spp,
+                const Image& environment = sunSkyEnvironment()) {
     trace::TraceOptions options;
     options.strategy = strategy;
     options.seed = 7;
-    return estimate(traceScene(sphereScene(m, 24), sunSkyEnvironment(), spp, options));
+    return estimate(traceScene(sphereScene(m, 24), environment, spp, options));
 }
 
 void expectAgreement(const Estimate& a, const Estimate& b, const char* what) {
@@ -63,6 +64,32 @@ TEST(Estimators, AgreeAndMisHasTheLowestVarianceOnGlossyPlastic) {
         "variance per sample: mis %.4g  bsdf %.4g  light %.4g\n",
         mis.mean, mis.standardError, bsdf.mean, bsdf.standardError, light.mean, light.standardError,
         mis.meanVariance, bsdf.meanVariance, light.meanVariance);
+}
+
+// The MIS weights take the environment's texel-level density where the estimates take the
+// cell density (environment_map.h): on a map whose bright patches border black texels, where
+// the two differ most and some drawn texels hold cells of density 0, MIS must still agree with
+// BSDF-only and light-only sampling.
+TEST(Estimators, AgreeWithTexelLevelMisWeightsOnAMapWithBlackTexels) {
+    Image environment = proceduralEnvironment(64, 32, [](glm::vec3 d) {
+        // Stripes of light and black in azimuth above the horizon, a bright square, black below.
+        if (d.y < 0.0f) return glm::vec3(0.0f);
+        if (std::abs(d.x - 0.4f) < 0.15f && std::abs(d.z - 0.4f) < 0.15f && d.y > 0.5f)
+            return glm::vec3(30.0f);
+        return std::sin(6.0f * std::atan2(d.x, -d.z)) > 0.3f ? glm::vec3(1.0f, 0.8f, 0.6f)
+                                                             : glm::vec3(0.0f);
+    });
+    Material m = shading::makeDefaultMaterial();
+    m.baseColor = glm::vec3(0.8f, 0.05f, 0.05f);
+    m.roughness = 0.3f;
+    Estimate mis = render(m, trace::Strategy::Mis, 64, environment);
+    Estimate bsdf = render(m, trace::Strategy::BsdfOnly, 64, environment);
+    Estimate light = render(m, trace::Strategy::LightOnly, 64, environment);
+    expectAgreement(mis, bsdf, "MIS vs BSDF-only");
+    expectAgreement(mis, light, "MIS vs light-only");
+    expectAgreement(bsdf, light, "BSDF-only vs light-only");
+    std::printf("mean: mis %.5f +- %.5f  bsdf %.5f +- %.5f  light %.5f +- %.5f\n", mis.mean,
+                mis.standardError, bsdf.mean, bsdf.standardError, light.mean, light.standardError);
 }
 
 }  // namespace
