@@ -27,16 +27,20 @@ FN float atanUnitInterval(float t) {
 
 // atan2(y, x) in (-pi, pi] from atanUnitInterval by octant folding; 0 at the origin. About 20
 // float operations instead of libm's atan2f (~125 instructions on the path tracer's hot path),
-// and the same operations on the GPU.
+// and the same operations on the GPU. The folds are blends by 0 or 1 (mix(a, b, 0) = a and
+// mix(a, b, 1) = b exactly for finite a, b), not selects: a path tracer's escape directions make
+// the comparisons random, and GCC compiled the selects into branches that mispredicted about
+// twice per escape (cachegrind's branch simulation).
 FN float equirectAtan2(float y, float x) {
     float ax = abs(x);
     float ay = abs(y);
-    float big = max(ax, ay);
-    float t = big > 0.0f ? min(ax, ay) / big : 0.0f;
+    float swap = float(ay > ax);
+    float big = mix(ax, ay, swap);
+    float t = big > 0.0f ? mix(ay, ax, swap) / big : 0.0f;
     float a = atanUnitInterval(t);
-    if (ay > ax) a = 0.5f * PI - a;
-    if (x < 0.0f) a = PI - a;
-    return y < 0.0f ? -a : a;
+    a = mix(a, 0.5f * PI - a, swap);
+    a = mix(a, PI - a, float(x < 0.0f));
+    return a * (1.0f - 2.0f * float(y < 0.0f));
 }
 
 // theta = atan2(sqrt(x^2 + z^2), y) rather than acos(y): well conditioned at the poles, where a

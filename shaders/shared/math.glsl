@@ -33,11 +33,15 @@ FN vec2 cosSinTwoPi(float u) {
               r2 * (-1.23370055f +
                     r2 * (0.253669508f +
                           r2 * (-0.0208634808f + r2 * (0.000919260275f + r2 * -2.52020424e-05f))));
+    // The quarter turn as blends by 0 or 1 and signs of +-1 (exact), not selects: u is random,
+    // and GCC compiled the selects into branches that mispredicted once per call (cachegrind's
+    // branch simulation).
     int quadrant = int(q) & 3;
-    bool odd = (quadrant & 1) != 0;
-    float x = odd ? s : c;
-    float y = odd ? c : s;
-    return vec2(quadrant == 1 || quadrant == 2 ? -x : x, quadrant >= 2 ? -y : y);
+    float odd = float(quadrant & 1);
+    float x = mix(c, s, odd);
+    float y = mix(s, c, odd);
+    return vec2((1.0f - 2.0f * float(((quadrant + 1) >> 1) & 1)) * x,
+                (1.0f - 2.0f * float(quadrant >> 1)) * y);
 }
 
 // Rec. 709 / sRGB primaries luminance (ITU-R BT.709, linear light).

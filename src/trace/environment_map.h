@@ -263,11 +263,13 @@ inline SmallInterval invertSmallCdf(const uint16_t* end, float u) {
     const float total = float(end[3]);
     // u total may round up to total (u < 1): keep it below, where the last weight > 0 ends.
     const float target = std::min(u * total, total * kOneMinusEpsilon);
-    const float e0 = float(end[0]), e1 = float(end[1]), e2 = float(end[2]);
-    const int index = (e0 <= target ? 1 : 0) + (e1 <= target ? 1 : 0) + (e2 <= target ? 1 : 0);
-    const float start = index == 0 ? 0.0f : index == 1 ? e0 : index == 2 ? e1 : e2;
-    const float stop = index == 0 ? e0 : index == 1 ? e1 : index == 2 ? e2 : total;
-    const float offset = (target - start) / (stop - start);
+    // The interval's ends from a table, not selects on the index (GCC compiled those into
+    // branches, which u makes random).
+    const float ends[5] = {0.0f, float(end[0]), float(end[1]), float(end[2]), total};
+    const int index =
+        (ends[1] <= target ? 1 : 0) + (ends[2] <= target ? 1 : 0) + (ends[3] <= target ? 1 : 0);
+    const float start = ends[index];
+    const float offset = (target - start) / (ends[index + 1] - start);
     return SmallInterval{index, std::min(offset, kOneMinusEpsilon)};
 }
 
