@@ -29,7 +29,7 @@ FN float atanUnitInterval(float t) {
 // float operations instead of libm's atan2f (~125 instructions on the path tracer's hot path),
 // and the same operations on the GPU. The folds are blends by 0 or 1 (mix(a, b, 0) = a and
 // mix(a, b, 1) = b exactly for finite a, b), not selects: a path tracer's escape directions make
-// the comparisons random, and GCC compiled the selects into branches that mispredicted about
+// the comparisons random, and GCC compiled the selects into branches that mispredicted once or
 // twice per escape (cachegrind's branch simulation).
 FN float equirectAtan2(float y, float x) {
     float ax = abs(x);

@@ -20,8 +20,8 @@ FN float maxComponent(vec3 v) { return max(v.x, max(v.y, v.z)); }
 // r pi / 2 with q the nearest quarter turn and |r| <= 1/2; the Taylor polynomials of sin and cos
 // (r pi / 2), to degree 9 and 10, then the quarter turn by swapping and negating. Max error over
 // u in [0, 1): 9e-8 in each component, where cos / sin of the rounded float 2 pi u were 4e-7 off
-// (2^24 points against double). Branch-free, and ~25 instructions where libm's sincosf call took
-// ~78 on the path tracer's hot path (callgrind).
+// (2^24 points against double). ~40 instructions where libm's sincosf call took ~78 on the path
+// tracer's hot path (callgrind).
 FN vec2 cosSinTwoPi(float u) {
     float q = floor(4.0f * u + 0.5f);
     float r = 4.0f * u - q;

@@ -52,7 +52,7 @@
 // probability 0, where pdf() is 0 too; where pdf() is 0 inside a drawn texel (a cell of weight 0)
 // the radiance is 0 over the whole cell (its weight is the cell's mean luminance), so the escape
 // adds nothing there whatever its weight. Noise at equal spp rose by 1.2% on the canonical sphere
-// and 0.4% on the shader ball; paths per second rose 8-14% and 2-5% (README, Benchmarks).
+// and 0.4% on the shader ball; paths per second rose 9-14% and 1-6% (README, Benchmarks).
 //
 // Directions map to uv with the rasterizer's equirectUvFromDirection (equirect.glsl).
 //
