@@ -81,7 +81,7 @@ struct EnvironmentSample {
 
 struct EnvironmentLookup {
     glm::vec3 radiance;
-    float pdf;  // of sample(), per unit solid angle
+    float pdf;  // per unit solid angle: the MIS density (misDensityUv)
 };
 
 class EnvironmentMap {
@@ -107,13 +107,11 @@ class EnvironmentMap {
     // (below the surface, occluded): sample() = sampleDirection() + lookupUv(uv) where pdf > 0.
     EnvironmentSample sampleDirection(glm::vec2 u) const;
     float pdf(glm::vec3 direction) const;
-    // lookup() and pdf() of one direction at once (one equirect mapping).
-    EnvironmentLookup lookupWithPdf(glm::vec3 direction) const;
     // The light strategy's density as MIS weights it (the header's note): per unit solid angle,
     // at equirect uv with sin(theta) of its direction. 0 exactly where pdf() is 0 for a whole
     // texel; the same as pdf() averaged over each texel.
     float misDensityUv(glm::vec2 uv, float sinTheta) const;
-    // lookup() and misDensityUv() of one direction at once.
+    // lookup() and misDensityUv() of one direction at once (one equirect mapping).
     EnvironmentLookup lookupWithMisDensity(glm::vec3 direction) const;
 
   private:
@@ -355,12 +353,6 @@ inline EnvironmentLookup EnvironmentMap::lookupWithMisDensity(glm::vec3 directio
     glm::vec2 uv = shading::equirectUvFromDirection(direction);
     float sinTheta = std::sqrt(direction.x * direction.x + direction.z * direction.z);
     return EnvironmentLookup{lookupUv(uv), misDensityUv(uv, sinTheta)};
-}
-
-inline EnvironmentLookup EnvironmentMap::lookupWithPdf(glm::vec3 direction) const {
-    glm::vec2 uv = shading::equirectUvFromDirection(direction);
-    float sinTheta = std::sqrt(direction.x * direction.x + direction.z * direction.z);
-    return EnvironmentLookup{lookupUv(uv), pdfUv(uv, sinTheta)};
 }
 
 }  // namespace pbr::trace

@@ -136,6 +136,28 @@ TEST(EnvironmentMap, CdfInversionIsMonotoneAndSkipsBlackTexels) {
     }
 }
 
+// A w x h map with sharp edges, where the cells of one texel differ most: a grey pattern, a bright
+// 2 x 1 texel patch, black columns blackFirst..blackLast and a dim row dimRow (none if outside).
+Image sharpEdgedMap(int w, int h, int blackFirst, int blackLast, int dimRow) {
+    Image img(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            float value = 0.1f + 0.05f * float((x * 3 + y * 5) % 4);
+            if (x >= 6 && x <= 7 && y == 3) value = 40.0f;
+            if (x >= blackFirst && x <= blackLast) value = 0.0f;
+            if (y == dimRow) value *= 1e-3f;
+            img.at(x, y) = glm::vec4(value, value, value, 1.0f);
+        }
+    return img;
+}
+
+// A density per unit solid angle at direction d as a density per unit uv: times 2 pi^2
+// sin(theta) (equirect.glsl).
+double densityPerUv(float pdf, glm::vec3 d) {
+    float sinTheta = std::sqrt(d.x * d.x + d.z * d.z);
+    return double(pdf) * 2.0 * double(shading::PI) * double(shading::PI) * double(sinTheta);
+}
+
 // The two-level draw (a texel by its CDFs, then a cell of it by the cells' quantized weights)
 // draws every cell as often as its density says: counts of 2e6 draws per cell against
 // N pdf_uv / (cellsX cellsY), on a map with sharp edges (a bright 2 x 1 texel patch, black
@@ -146,16 +168,7 @@ TEST(EnvironmentMap, CdfInversionIsMonotoneAndSkipsBlackTexels) {
 // prefix sums past the k used (measured: 26325 checked cells, worst 3.99; 8190, worst 3.52).
 void expectCellsDrawnAsOftenAsTheirDensity(int w, int h, int cellsPerTexel, int minChecked) {
     SCOPED_TRACE(testing::Message() << w << " x " << h << " texels");
-    Image img(w, h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            float value = 0.1f + 0.05f * float((x * 3 + y * 5) % 4);
-            if (x >= 6 && x <= 7 && y == 3) value = 40.0f;
-            if (x >= 11 && x <= 12) value = 0.0f;
-            if (y == 7) value *= 1e-3f;
-            img.at(x, y) = glm::vec4(value, value, value, 1.0f);
-        }
-    trace::EnvironmentMap map(img);
+    trace::EnvironmentMap map(sharpEdgedMap(w, h, 11, 12, 7));
     const int cx = map.cellsX(), cy = map.cellsY();
     // 4 x 4 cells per texel on maps up to 512 texels wide, 2 x 2 up to 1024, then 1 x 1.
     ASSERT_EQ(cx, cellsPerTexel * w);
@@ -176,10 +189,7 @@ void expectCellsDrawnAsOftenAsTheirDensity(int w, int h, int cellsPerTexel, int 
         for (int x = 0; x < cx; ++x) {
             glm::vec2 uv((float(x) + 0.5f) / float(cx), (float(y) + 0.5f) / float(cy));
             glm::vec3 d = shading::equirectDirectionFromUv(uv);
-            float sinTheta = std::sqrt(d.x * d.x + d.z * d.z);
-            // pdf per unit uv = pdf per solid angle x 2 pi^2 sin(theta) (equirect.glsl).
-            double pdfUv = double(map.pdf(d)) * 2.0 * double(shading::PI) * double(shading::PI) *
-                           double(sinTheta);
+            double pdfUv = densityPerUv(map.pdf(d), d);
             double expected = double(n) * pdfUv / double(cx * cy);
             int count = counts[size_t(y) * size_t(cx) + size_t(x)];
             if (pdfUv == 0.0) {
@@ -204,26 +214,14 @@ TEST(EnvironmentMap, CellsAreDrawnAsOftenAsTheirDensity) {
 
 // The MIS density (misDensityUv) is the texel average of the exact density: at each texel
 // centre, times the solid angle per uv there, it equals the mean over the texel's cells of pdf()
-// at the cell centres times theirs (1e-5 relative: measured 1.4e-7, float rounding of the two
+// at the cell centres times theirs (1e-5 relative: measured 1.2e-7, float rounding of the two
 // products), and it is 0 exactly on the texels every cell of which has density 0 (the inner two
 // of four black columns: the outer two take light from their neighbours through the bilinear
 // filter), on a map with sharp edges like the cell test's.
 TEST(EnvironmentMap, MisDensityIsTheTexelAverageOfTheDensity) {
     const int w = 16, h = 8;
-    Image img(w, h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            float value = 0.1f + 0.05f * float((x * 3 + y * 5) % 4);
-            if (x >= 6 && x <= 7 && y == 3) value = 40.0f;
-            if (x >= 10 && x <= 13) value = 0.0f;
-            img.at(x, y) = glm::vec4(value, value, value, 1.0f);
-        }
-    trace::EnvironmentMap map(img);
+    trace::EnvironmentMap map(sharpEdgedMap(w, h, 10, 13, -1));
     const int k = map.cellsX() / w;
-    auto densityUv = [](float pdf, glm::vec3 d) {
-        return double(pdf) * 2.0 * double(shading::PI) * double(shading::PI) *
-               std::sqrt(double(d.x) * d.x + double(d.z) * d.z);
-    };
     double worst = 0.0;
     int zeroTexels = 0;
     for (int ty = 0; ty < h; ++ty)
@@ -234,11 +232,12 @@ TEST(EnvironmentMap, MisDensityIsTheTexelAverageOfTheDensity) {
                     glm::vec2 uv((float(tx * k + j) + 0.5f) / float(map.cellsX()),
                                  (float(ty * k + i) + 0.5f) / float(map.cellsY()));
                     glm::vec3 d = shading::equirectDirectionFromUv(uv);
-                    mean += densityUv(map.pdf(d), d) / double(k * k);
+                    mean += densityPerUv(map.pdf(d), d) / double(k * k);
                 }
             glm::vec2 centre((float(tx) + 0.5f) / float(w), (float(ty) + 0.5f) / float(h));
             glm::vec3 d = shading::equirectDirectionFromUv(centre);
-            double mis = densityUv(map.misDensityUv(centre, std::sqrt(d.x * d.x + d.z * d.z)), d);
+            double mis =
+                densityPerUv(map.misDensityUv(centre, std::sqrt(d.x * d.x + d.z * d.z)), d);
             if (mean == 0.0) {
                 EXPECT_EQ(mis, 0.0) << "texel " << tx << ", " << ty;
                 ++zeroTexels;
