@@ -43,6 +43,7 @@ struct BenchOptions {
     std::vector<int> spp{16, 64, 256, 1024};
     int size = 128;
     int threads = 0;
+    int segments = 256;  // Cycles' UV sphere (rings: half)
     std::string material = "red_plastic";
     std::string environment = "studio";
     std::string outDir;  // keep the EXRs here; empty: a temporary folder, removed at the end
@@ -132,6 +133,8 @@ std::vector<std::array<Render, 2>> renderCycles(const BenchOptions& o, const fs:
                                   std::to_string(o.size),
                                   "--threads",
                                   std::to_string(trace::resolveThreadCount(o.threads)),
+                                  "--segments",
+                                  std::to_string(o.segments),
                                   "--render",
                                   "1:3"};
     for (int spp : o.spp)
@@ -182,9 +185,9 @@ Render tracePbrview(trace::ProgressiveTracer& tracer, const Scene& scene, int sp
 }
 
 void run(const BenchOptions& o) {
-    if (o.spp.empty() || o.size < 1 ||
+    if (o.spp.empty() || o.size < 1 || o.segments < 3 ||
         std::any_of(o.spp.begin(), o.spp.end(), [](int s) { return s < 1; }))
-        throw Error("bench cycles: --spp and --size must be >= 1");
+        throw Error("bench cycles: --spp and --size must be >= 1, --segments >= 3");
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     Material material = loadMaterial(o.material);
     if (material.subsurface > 0.0f || material.model != shading::MATERIAL_MODEL_DISNEY)
@@ -220,6 +223,17 @@ void run(const BenchOptions& o) {
     std::vector<std::array<Render, 2>> ours;
     for (int spp : o.spp)
         ours.push_back({tracePbrview(tracer, scene, spp, 1), tracePbrview(tracer, scene, spp, 2)});
+    // The same scene with the sphere as triangles through Embree (the shipped UV sphere, 128 x 64
+    // segments), as Cycles traces its sphere: the like-for-like figure for issue 4's mesh target.
+    Scene meshScene = scene;
+    meshScene.model = "sphere-mesh";
+    std::printf("pbrview: the same with the sphere as a mesh (%s)...\n", meshScene.model.c_str());
+    trace::ProgressiveTracer meshTracer(options);
+    tracePbrview(meshTracer, meshScene, 1, 3);
+    std::vector<std::array<Render, 2>> oursMesh;
+    for (int spp : o.spp)
+        oursMesh.push_back({tracePbrview(meshTracer, meshScene, spp, 1),
+                            tracePbrview(meshTracer, meshScene, spp, 2)});
 
     std::printf(
         "\nNoise: relMAE of one render against the converged image, estimated as relMAE(seed 1, "
@@ -236,7 +250,8 @@ void run(const BenchOptions& o) {
         "\nThroughput: camera paths (hits and misses) per second of rendering, the faster seed "
         "(Cycles: bpy.ops.render.render after a warm-up render, its file write included)\n"
         "| spp | Cycles M paths/s (wall) | per CPU s | pbrview M paths/s (wall) | per CPU s | "
-        "pbrview / Cycles (wall) |\n|---|---|---|---|---|---|\n");
+        "pbrview / Cycles (wall) | pbrview, sphere as a mesh | mesh / Cycles (wall) |\n"
+        "|---|---|---|---|---|---|---|---|\n");
     for (size_t i = 0; i < o.spp.size(); ++i) {
         auto best = [](const std::array<Render, 2>& pair, double Render::*field) {
             return std::min(pair[0].*field, pair[1].*field);
@@ -245,9 +260,11 @@ void run(const BenchOptions& o) {
         const Render& p = ours[i][0];
         double cWall = rate(c, best(cycles[i], &Render::seconds));
         double pWall = rate(p, best(ours[i], &Render::seconds));
-        std::printf("| %d | %.3f | %.3f | %.3f | %.3f | %.1fx |\n", c.spp, cWall,
+        double mWall = rate(oursMesh[i][0], best(oursMesh[i], &Render::seconds));
+        std::printf("| %d | %.3f | %.3f | %.3f | %.3f | %.1fx | %.3f | %.1fx |\n", c.spp, cWall,
                     rate(c, best(cycles[i], &Render::cpuSeconds)), pWall,
-                    rate(p, best(ours[i], &Render::cpuSeconds)), pWall / cWall);
+                    rate(p, best(ours[i], &Render::cpuSeconds)), pWall / cWall, mWall,
+                    mWall / cWall);
     }
     std::printf(
         "\nScene check: at %d spp, Cycles against pbrview (seed 1 each): relMAE %.4f (the BSDF "
@@ -279,8 +296,9 @@ void setup(CLI::App& bench) {
     CLI::App* cmd = bench.add_subcommand(
         "cycles",
         "Blender Cycles against the path tracer on the canonical scene: noise at equal spp\n"
-        "(relMAE between two seeds / sqrt 2) and paths per second. Needs Blender\n"
-        "(Debian 12: apt-get install blender) on PATH or --blender; not used by the tests.");
+        "(relMAE between two seeds / sqrt 2) and paths per second, pbrview's also with the\n"
+        "sphere as a mesh. Needs Blender (Debian 12: apt-get install blender) on PATH or\n"
+        "--blender; not used by the tests.");
     cmd->add_option("--blender", options->blender, "Blender executable (default: blender)");
     cmd->add_option("--spp", *sppText, "comma-separated sample counts (default 16,64,256,1024)");
     cmd->add_option("--size", options->size, "image side in pixels (default 128)");
@@ -288,6 +306,9 @@ void setup(CLI::App& bench) {
     cmd->add_option("--material", options->material,
                     "material preset or .json (default red_plastic; no subsurface)");
     cmd->add_option("--env", options->environment, "environment (default studio)");
+    cmd->add_option("--segments", options->segments,
+                    "segments of Cycles' UV sphere, rings half as many (default 256; pbrview's "
+                    "mesh sphere has 128)");
     cmd->add_option("--out-dir", options->outDir, "keep Cycles' EXRs in this folder");
     cmd->callback([options, sppText] {
         options->spp = parseSppList(*sppText);

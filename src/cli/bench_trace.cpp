@@ -42,7 +42,8 @@ struct BenchOptions {
     int threads = 0;
     int size = 128;
     double target = 0.01;  // relMAE
-    std::vector<std::string> models{"sphere", "shaderball"};
+    // sphere-mesh: the canonical scene with the sphere as triangles, as Cycles traces it.
+    std::vector<std::string> models{"sphere", "sphere-mesh", "shaderball"};
 };
 
 struct CaseResult {
@@ -181,7 +182,8 @@ void run(const BenchOptions& o) {
     }
     std::printf(
         "(Blender 3.4 Cycles on the sphere scene: ~1.6 M paths/s on this machine class, issue 4; "
-        "`pbrview bench cycles` measures it here)\n");
+        "`pbrview bench cycles` measures it here. Cycles traces that sphere as a UV mesh, so "
+        "sphere-mesh is the like-for-like row for a mesh)\n");
 }
 
 void setup(CLI::App& bench) {
@@ -189,8 +191,9 @@ void setup(CLI::App& bench) {
     CLI::App* cmd = bench.add_subcommand(
         "trace",
         "Path tracer throughput (camera paths per second, hits and misses) and the render time\n"
-        "to reach 1% relMAE against a long reference, on the canonical sphere scene and the\n"
-        "shaderball mesh (128x128, red_plastic, studio).");
+        "to reach 1% relMAE against a long reference, on the canonical sphere scene, the same\n"
+        "scene with the sphere as triangles (sphere-mesh) and the shaderball mesh (128x128,\n"
+        "red_plastic, studio).");
     cmd->add_option("--spp", options->spp, "samples per pixel of each throughput run (default 64)");
     cmd->add_option("--repeat", options->repeat,
                     "throughput runs; the fastest is reported, the median printed (default 5)");
@@ -202,7 +205,7 @@ void setup(CLI::App& bench) {
     cmd->add_option("--size", options->size, "image side in pixels (default 128)");
     cmd->add_option("--target", options->target, "relMAE to reach (default 0.01)");
     cmd->add_option("--model", options->models,
-                    "models to run (default: sphere shaderball); repeatable");
+                    "models to run (default: sphere sphere-mesh shaderball); repeatable");
     cmd->callback([options] { run(*options); });
 }
 

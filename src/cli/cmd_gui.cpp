@@ -22,7 +22,8 @@ void setup(CLI::App& app) {
         "zoom, double-click or F frame; keys 1-4 view modes, P screenshot, H help, Esc quit.");
     gui->add_option("--size", options->size, "window size WxH in window pixels")
         ->capture_default_str();
-    gui->add_option("--model", options->gui.model, "sphere | shaderball | a .gltf/.glb path");
+    gui->add_option("--model", options->gui.model,
+                    "sphere | sphere-mesh | shaderball | a .gltf/.glb path");
     gui->add_option("--material", options->gui.material,
                     "a preset from assets/materials/ or a material .json path");
     gui->add_option("--env", options->gui.environment,

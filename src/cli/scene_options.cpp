@@ -43,7 +43,8 @@ void SceneOptions::add(CLI::App& cmd) {
     cmd.add_option("--scene", scene,
                    "scene JSON file (the renderer-neutral form of src/core/scene.h)");
     cmd.add_option("--model", model,
-                   "sphere | shaderball | FILE.gltf|.glb (its materials are replaced)");
+                   "sphere | sphere-mesh (the same sphere as triangles) | shaderball | "
+                   "FILE.gltf|.glb (its materials are replaced)");
     material.add(cmd, "red_plastic");
     cmd.add_option("--env", env,
                    "environment name in assets/env/ (studio, outdoor, sunset, furnace) or a "

@@ -329,12 +329,13 @@ fs::path resolveModel(const std::string& nameOrPath) {
     if (nameOrPath == "sphere" || nameOrPath == "shaderball") {
         return assetsDir() / "models" / (nameOrPath + ".gltf");
     }
+    if (nameOrPath == "sphere-mesh") return assetsDir() / "models" / "sphere.gltf";
     fs::path path(nameOrPath);
     std::string ext = path.extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
     if (ext != ".gltf" && ext != ".glb") {
         throw Error("unknown model '" + nameOrPath +
-                    "' (use sphere, shaderball, or a .gltf/.glb file)");
+                    "' (use sphere, sphere-mesh, shaderball, or a .gltf/.glb file)");
     }
     return path;
 }

@@ -18,7 +18,8 @@ struct Mesh {
     std::vector<uint32_t> indices;    // 3 per triangle
 };
 
-// "sphere" and "shaderball" (assets/models/), or a path to a .gltf/.glb. Every primitive of every
+// "sphere", "sphere-mesh" (the sphere's glTF UV sphere, 128 x 64 segments, as triangles) and
+// "shaderball" (assets/models/), or a path to a .gltf/.glb. Every primitive of every
 // mesh node is merged into one Mesh (the previewed material overrides the file's materials).
 // Missing normals are computed (area-weighted), missing tangents generated from UVs (or from an
 // arbitrary orthonormal frame where UVs are absent). Throws pbr::Error on unreadable or invalid
@@ -26,7 +27,8 @@ struct Mesh {
 Mesh loadModel(const std::string& nameOrPath);
 
 // True for the built-in "sphere": both renderers draw it as the exact unit sphere at the origin
-// (shaders/shared/sphere.glsl); its glTF UV sphere, loaded by file path, is a mesh like any other.
+// (shaders/shared/sphere.glsl); its glTF UV sphere, loaded as "sphere-mesh" or by file path, is
+// a mesh like any other.
 bool isAnalyticSphere(const std::string& nameOrPath);
 
 // Axis-aligned bounds, for framing the camera.

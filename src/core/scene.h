@@ -2,7 +2,7 @@
 // `pbrview compare` and the GUI all take, from flags or from one JSON file (--scene).
 //
 // JSON form (every key optional):
-//   { "model": "sphere" | "shaderball" | "path/to/file.glb",
+//   { "model": "sphere" | "sphere-mesh" | "shaderball" | "path/to/file.glb",
 //     "material": "red_plastic" | { ...material JSON... },
 //     "set": ["roughness=0.3", ...],
 //     "environment": "studio" | "path/to/file.hdr|.exr", "environmentRotation": degrees,

@@ -28,6 +28,12 @@ pbr_cli_test(brdf_eval_json_file 0 "f = " brdf eval --material "${cli_dir}/ok.js
              --wo 0,0.6,0.8)
 pbr_cli_test(brdf_eval_zero_direction 2 "cannot be normalised" brdf eval --wi 0,0,0 --wo 0,0,1)
 pbr_cli_test(brdf_eval_bad_direction 2 "" brdf eval --wi 0,x,1 --wo 0,0,1)
+# Model names: an unknown one is a usage error naming the choices; sphere-mesh (the shipped UV
+# sphere as triangles, bench trace's like-for-like row for Cycles) traces through Embree.
+pbr_cli_test(unknown_model 2 "unknown model 'cube' \\(use sphere, sphere-mesh, shaderball"
+             render --model cube --size 16x16 --out "${cli_dir}/cube.png")
+pbr_cli_test(trace_sphere_mesh 0 "" trace --model sphere-mesh --size 16x16 --spp 4 --no-progress
+             --out "${cli_dir}/sphere_mesh.exr")
 pbr_cli_test(brdf_unknown_key 2 "unknown material key 'foo'" brdf --set foo=1)
 pbr_cli_test(brdf_out_of_range 2 "outside \\[0, 1\\]" brdf --set roughness=3)
 pbr_cli_test(brdf_unknown_preset 2 "no_such_preset" brdf --material no_such_preset)
@@ -64,6 +70,7 @@ pbr_cli_test(bench_cycles_without_blender 1 "cannot run Blender.*apt-get install
              bench cycles --blender /nonexistent/blender)
 pbr_cli_test(bench_cycles_refuses_subsurface 2 "subsurface" bench cycles --material skin)
 pbr_cli_test(bench_cycles_bad_spp 2 "comma-separated list" bench cycles --spp 16,x)
+pbr_cli_test(bench_cycles_bad_segments 2 "--segments >= 3" bench cycles --segments 2)
 find_program(PBR_BLENDER blender)
 if(PBR_BLENDER)
     pbr_cli_test(bench_cycles_same_scene 0 "Scene check: .* relMAE 0\\.[01][0-9]* "

@@ -11,7 +11,6 @@
 #include <gtest/gtest.h>
 
 #include "core/camera.h"
-#include "core/paths.h"
 #include "core/shading.h"
 #include "gl/gl_objects.h"
 #include "raster/sphere_impostor.h"
@@ -20,9 +19,10 @@
 namespace pbr::test {
 namespace {
 
-const std::string& uvSpherePath() {
-    static const std::string path = (assetsDir() / "models" / "sphere.gltf").string();
-    return path;
+// The shipped UV sphere (assets/models/sphere.gltf) by its model name.
+const std::string& uvSphereModel() {
+    static const std::string name = "sphere-mesh";
+    return name;
 }
 
 struct Pair {
@@ -33,7 +33,7 @@ Pair renderBoth(const Scene& scene, const raster::RenderSettings& settings = {})
     RasterFixture f(scene.environment, "sphere");
     Pair p;
     p.impostor = f.renderer->render(scene, settings);
-    f.renderer->loadModel(uvSpherePath());
+    f.renderer->loadModel(uvSphereModel());
     p.mesh = f.renderer->render(scene, settings);
     return p;
 }
