@@ -20,10 +20,7 @@ namespace pbr::test {
 namespace {
 
 // The shipped UV sphere (assets/models/sphere.gltf) by its model name.
-const std::string& uvSphereModel() {
-    static const std::string name = "sphere-mesh";
-    return name;
-}
+constexpr const char* kUvSphereModel = "sphere-mesh";
 
 struct Pair {
     Image impostor, mesh;
@@ -33,7 +30,7 @@ Pair renderBoth(const Scene& scene, const raster::RenderSettings& settings = {})
     RasterFixture f(scene.environment, "sphere");
     Pair p;
     p.impostor = f.renderer->render(scene, settings);
-    f.renderer->loadModel(uvSphereModel());
+    f.renderer->loadModel(kUvSphereModel);
     p.mesh = f.renderer->render(scene, settings);
     return p;
 }
