@@ -220,9 +220,14 @@ void run(const BenchOptions& o) {
     options.threads = threads;
     trace::ProgressiveTracer tracer(options);
     tracePbrview(tracer, scene, 1, 3);  // loads the scene and pages it in, as Cycles' warm-up
-    std::vector<std::array<Render, 2>> ours;
-    for (int spp : o.spp)
-        ours.push_back({tracePbrview(tracer, scene, spp, 1), tracePbrview(tracer, scene, spp, 2)});
+    // Every sample count with seeds 1 and 2.
+    auto traceAll = [&](trace::ProgressiveTracer& t, const Scene& sc) {
+        std::vector<std::array<Render, 2>> renders;
+        for (int spp : o.spp)
+            renders.push_back({tracePbrview(t, sc, spp, 1), tracePbrview(t, sc, spp, 2)});
+        return renders;
+    };
+    const std::vector<std::array<Render, 2>> ours = traceAll(tracer, scene);
     // The same scene with the sphere as triangles through Embree (the shipped UV sphere, 128 x 64
     // segments), as Cycles traces its sphere: the like-for-like figure for issue 4's mesh target.
     Scene meshScene = scene;
@@ -230,10 +235,7 @@ void run(const BenchOptions& o) {
     std::printf("pbrview: the same with the sphere as a mesh (%s)...\n", meshScene.model.c_str());
     trace::ProgressiveTracer meshTracer(options);
     tracePbrview(meshTracer, meshScene, 1, 3);
-    std::vector<std::array<Render, 2>> oursMesh;
-    for (int spp : o.spp)
-        oursMesh.push_back({tracePbrview(meshTracer, meshScene, spp, 1),
-                            tracePbrview(meshTracer, meshScene, spp, 2)});
+    const std::vector<std::array<Render, 2>> oursMesh = traceAll(meshTracer, meshScene);
 
     std::printf(
         "\nNoise: relMAE of one render against the converged image, estimated as relMAE(seed 1, "

@@ -162,6 +162,13 @@ class EnvironmentMap {
     std::vector<glm::vec2> columnAngles_;  // per cell column: sin, cos of phi at its centre
 };
 
+// sin(theta) of a unit map-frame direction (theta from +y, equirect.glsl): sqrt(x^2 + z^2), no
+// sin(v pi) after the uv mapping. The one form every density of a direction uses, so that the
+// MIS weights of both strategies are the same function of it.
+inline float sinThetaOfDirection(glm::vec3 direction) {
+    return std::sqrt(direction.x * direction.x + direction.z * direction.z);
+}
+
 // sin and cos of |a| <= pi / 16 by their Taylor series (to a^7 and a^8: the remainders are below
 // 1e-11 relative, far under float rounding), where libm's sincosf is a call of ~45 instructions
 // plus its range reduction.
@@ -335,10 +342,8 @@ inline float EnvironmentMap::pdfUv(glm::vec2 uv, float sinTheta) const {
     return cellDensityUv(cells, cellSlot(y & mask, x & mask)) / jacobian;
 }
 
-// sin(theta) of a unit direction is sqrt(x^2 + z^2): no sin(v pi) after the uv mapping.
 inline float EnvironmentMap::pdf(glm::vec3 direction) const {
-    return pdfUv(shading::equirectUvFromDirection(direction),
-                 std::sqrt(direction.x * direction.x + direction.z * direction.z));
+    return pdfUv(shading::equirectUvFromDirection(direction), sinThetaOfDirection(direction));
 }
 
 inline float EnvironmentMap::misDensityUv(glm::vec2 uv, float sinTheta) const {
@@ -351,8 +356,7 @@ inline float EnvironmentMap::misDensityUv(glm::vec2 uv, float sinTheta) const {
 
 inline EnvironmentLookup EnvironmentMap::lookupWithMisDensity(glm::vec3 direction) const {
     glm::vec2 uv = shading::equirectUvFromDirection(direction);
-    float sinTheta = std::sqrt(direction.x * direction.x + direction.z * direction.z);
-    return EnvironmentLookup{lookupUv(uv), misDensityUv(uv, sinTheta)};
+    return EnvironmentLookup{lookupUv(uv), misDensityUv(uv, sinThetaOfDirection(direction))};
 }
 
 }  // namespace pbr::trace

@@ -59,8 +59,7 @@ struct EnvironmentLight {
     }
     // The MIS density of a light sample (map frame, as sampleDirection returns it).
     float misDensity(const EnvironmentSample& s) const {
-        return map->misDensityUv(
-            s.uv, std::sqrt(s.direction.x * s.direction.x + s.direction.z * s.direction.z));
+        return map->misDensityUv(s.uv, sinThetaOfDirection(s.direction));
     }
 };
 
